@@ -121,6 +121,11 @@ TYPED_TEST(QuatTest, BadInput) {
   EXPECT_EQ(normalized_checked(bad).error(), Error::non_finite);
   EXPECT_EQ(inverse_checked(Quat<T>{inf, T(0), T(0), T(0)}).error(), Error::non_finite);
   EXPECT_THROW((void)normalized_checked(bad).value(), BadAccess);
+  // A NaN among zeros is not hidden by the scaling (the largest |component| is NaN, not 0).
+  const Quat<T> nan_among_zeros{T(0), nan, T(0), T(0)};
+  EXPECT_TRUE(math::isnan(norm(nan_among_zeros)));
+  EXPECT_FALSE(isfinite(normalized(nan_among_zeros)));
+  EXPECT_FALSE(isfinite(inverse(nan_among_zeros)));
   // Non-unit where unit is expected: the closed form is then not a rotation, the checked
   // variant says so, and the sandwich form rotates by normalized(q).
   const Quat<T> twice = T(2) * normalized(Quat<T>{T(1), T(1), T(0), T(0)});

@@ -16,7 +16,7 @@
 
 namespace orient::test {
 
-/// 100-bit MPFR, expression templates off (orient is also correct with et_on, but et_off
+/// MPFR with 100 decimal digits (about 333 bits), expression templates off (orient is also correct with et_on, but et_off
 /// catches accidental `auto` captures at compile time instead of at run time).
 using mpfr100 = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<100>,
                                               boost::multiprecision::et_off>;

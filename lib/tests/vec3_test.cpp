@@ -39,6 +39,8 @@ TYPED_TEST(Vec3Test, BadInput) {
   const T nan = std::numeric_limits<T>::quiet_NaN();
   EXPECT_FALSE(isfinite(normalized(Vec3<T>{nan, T(1), T(0)})));
   EXPECT_TRUE(math::isnan(norm(Vec3<T>{nan, T(1), T(0)})));
+  EXPECT_TRUE(math::isnan(norm(Vec3<T>{T(0), nan, T(0)})));  // not hidden among zeros
+  EXPECT_FALSE(isfinite(normalized(Vec3<T>{T(0), nan, T(0)})));
   const T inf = std::numeric_limits<T>::infinity();
   EXPECT_FALSE(math::isfinite(norm(Vec3<T>{inf, T(1), T(0)})));
 }

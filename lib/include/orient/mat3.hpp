@@ -127,6 +127,7 @@ inline Checked<Mat3<T>> rotation_checked(const Mat3<T>& a) {
   if (!isfinite(a)) return Error::non_finite;
   if (orthogonality_error(a) > orthogonality_tolerance<T>()) return Error::not_orthogonal;
   if (determinant(a) < T(0)) return Error::reflection;
+  if (math::abs(T(determinant(a) - T(1))) > orthogonality_tolerance<T>()) return Error::not_orthogonal;
   return a;
 }
 

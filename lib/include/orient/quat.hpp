@@ -68,7 +68,7 @@ inline T norm2(const Quat<T>& q) {
 namespace detail {
 template <class T>
 inline T max_abs(const Quat<T>& q) {
-  return math::max(math::max(math::abs(q.w), math::abs(q.x)), math::max(math::abs(q.y), math::abs(q.z)));
+  return math::max_abs(math::max_abs(q.w, q.x), math::max_abs(q.y, q.z));  // NaN if any is NaN
 }
 }  // namespace detail
 

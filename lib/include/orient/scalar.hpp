@@ -81,10 +81,21 @@ template <class T> inline T atan2(const T& y, const T& x) { using std::atan2; re
 template <class T> inline T abs(const T& x) { using std::abs; return T(abs(x)); }
 template <class T> inline T fmod(const T& x, const T& y) { using std::fmod; return T(fmod(x, y)); }
 template <class T> inline T remainder(const T& x, const T& y) { using std::remainder; return T(remainder(x, y)); }
+template <class T> inline T ldexp(const T& x, int e) { using std::ldexp; return T(ldexp(x, e)); }
+template <class T> inline T floor(const T& x) { using std::floor; return T(floor(x)); }
 template <class T> inline bool isfinite(const T& x) { using std::isfinite; return isfinite(x); }
 template <class T> inline bool isnan(const T& x) { using std::isnan; return isnan(x); }
 template <class T> inline T copysign(const T& x, const T& s) { using std::signbit; return signbit(x) == signbit(s) ? x : T(-x); }
+/// max and min do not propagate NaN (like std::max); orient checks finiteness where it matters.
 template <class T> inline const T& max(const T& a, const T& b) { return a < b ? b : a; }
+/// The larger of |a| and |b|, or NaN if either is NaN (unlike max, never hides a NaN).
+template <class T> inline T max_abs(const T& a, const T& b) {
+  using std::isnan;
+  if (isnan(a) || isnan(b)) return std::numeric_limits<T>::quiet_NaN();
+  using std::abs;
+  const T x = T(abs(a)), y = T(abs(b));
+  return x < y ? y : x;
+}
 template <class T> inline const T& min(const T& a, const T& b) { return b < a ? b : a; }
 template <class T> inline T square(const T& x) { return T(x * x); }
 // clang-format on

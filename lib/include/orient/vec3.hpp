@@ -46,9 +46,17 @@ inline T norm2(const Vec3<T>& a) {
 
 /// |a|, computed with scaling by the largest component so that it neither overflows nor
 /// underflows for any finite input (a vector of subnormals has a nonzero norm).
+namespace detail {
+/// max(|x|, |y|, |z|), NaN if any component is NaN.
+template <class T>
+inline T max_abs(const Vec3<T>& a) {
+  return math::max_abs(math::max_abs(a.x, a.y), a.z);
+}
+}  // namespace detail
+
 template <class T>
 inline T norm(const Vec3<T>& a) {
-  const T m = math::max(math::max(math::abs(a.x), math::abs(a.y)), math::abs(a.z));
+  const T m = detail::max_abs(a);
   if (m == T(0) || !math::isfinite(m)) return m;  // 0, or Inf/NaN propagated
   const Vec3<T> s = a / m;
   return T(m * math::sqrt(norm2(s)));
@@ -58,7 +66,7 @@ inline T norm(const Vec3<T>& a) {
 /// keep); a non-finite input gives a non-finite output. Use normalized_checked to get an error.
 template <class T>
 inline Vec3<T> normalized(const Vec3<T>& a) {
-  const T m = math::max(math::max(math::abs(a.x), math::abs(a.y)), math::abs(a.z));
+  const T m = detail::max_abs(a);
   if (m == T(0)) return a;
   const Vec3<T> s = a / m;  // exact scaling up to rounding; components now in [−1, 1]
   return s / math::sqrt(norm2(s));
