@@ -15,6 +15,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 option(ORIENTCHECK_BUILD_CORE_TESTS "Build the unit tests of the orientation core (lib/)" ON)
+option(ORIENTCHECK_BUILD_PROPERTIES "Build the property catalogue and its tests (properties/)" ON)
 option(ORIENTCHECK_WERROR "Treat compiler warnings as errors" OFF)
 option(ORIENTCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -52,4 +53,7 @@ target_link_libraries(orientcheck_multiprecision INTERFACE Boost::headers MPFR::
 
 if(ORIENTCHECK_BUILD_CORE_TESTS)
   add_subdirectory(lib/tests)
+endif()
+if(ORIENTCHECK_BUILD_PROPERTIES)
+  add_subdirectory(properties)
 endif()

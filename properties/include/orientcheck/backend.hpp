@@ -1,0 +1,123 @@
+// orientcheck/backend.hpp — the contract between the property catalogue and a library.
+//
+// A backend is a struct that adapts one library at one scalar type to orient's types and
+// conventions (Hamilton (w, x, y, z) quaternions, active rotation of column vectors, q1*q0
+// applies q0 first, row-major Mat3, radians; see lib/README.md). The catalogue never calls a
+// library directly, only these static members, and compares results with orient's own
+// functions in the backend's scalar type.
+//
+// Required:
+//   using scalar = T;                          the scalar type the library computes in
+//   static constexpr std::string_view name;    "orient", "eigen", ...
+//   static std::string version();              the library's version
+//
+// Optional (capabilities). A backend that does not define a member lacks that capability, and
+// every property that needs it is reported n/a for the backend, never silently skipped:
+//   multiply(Quat a, Quat b) -> Quat             Hamilton product a·b (b applied first)
+//   conjugate(Quat) -> Quat
+//   inverse(Quat) -> Quat                        for any nonzero q
+//   normalize(Quat) -> Quat
+//   rotate(Quat unit_q, Vec3 p) -> Vec3          the library's vector rotation
+//   rotate_sandwich(Quat q, Vec3 p) -> Vec3      an independent q·(0,p)·q⁻¹ evaluation
+//   to_matrix(Quat) -> Mat3, from_matrix(Mat3) -> Quat
+//   matrix_multiply(Mat3, Mat3) -> Mat3, matrix_apply(Mat3, Vec3) -> Vec3
+//   from_axis_angle(Vec3 unit_axis, T angle) -> Quat, to_axis_angle(Quat) -> AxisAngle<T>
+//   from_rotation_vector(Vec3) -> Quat, to_rotation_vector(Quat) -> Vec3
+//   rotation_between(Vec3 v1, Vec3 v2) -> Quat
+//   nearest_rotation(Mat3) -> Mat3, orthonormalize(Mat3) -> Mat3
+//   transform_apply / transform_compose / transform_inverse on orient::Transform<T>
+//   euler_conventions() -> std::vector<EulerConvention<T>>   the sequences the library has
+//   interpolators() -> std::vector<Interpolator<T>>          the library's interpolation methods
+//   checks_bad_input = true                     the backend implements orient's documented
+//                                               bad-input behaviour (only orient's core does)
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <orient/axis_angle.hpp>
+#include <orient/euler.hpp>
+#include <orient/mat3.hpp>
+#include <orient/quat.hpp>
+#include <orient/transform.hpp>
+
+#include "scalars.hpp"
+
+namespace orientcheck {
+
+using orient::AxisAngle;
+using orient::EulerAngles;
+using orient::EulerSequence;
+using orient::Mat3;
+using orient::Quat;
+using orient::Transform;
+using orient::Vec3;
+
+/// One Euler-angle convention as a library provides it, mapped onto orient's EulerSequence.
+template <class T>
+struct EulerConvention {
+  EulerSequence sequence;                                   // what the library's angles mean in orient's terms
+  std::string functions;                                    // the library functions, for the report
+  std::function<Quat<T>(const EulerAngles<T>&)> to_quat;    // angles (orient's order) → rotation
+  std::function<EulerAngles<T>(const Quat<T>&)> from_quat;  // rotation → angles (orient's order); may be empty
+  bool canonical_ranges = true;  // returns angles in orient's canonical ranges (lib/README.md)
+  bool reports_gimbal_lock = false;
+  std::function<bool(const Quat<T>&)> gimbal_lock;  // the library's own lock flag, if it has one
+};
+
+/// What an interpolation method promises, which decides the laws it is held to.
+struct InterpolatorTraits {
+  bool normalizes = true;      // the result is unit (nlerp, slerp, Blow, Kapoulkine), or not (lerp, Eberly)
+  bool shortest_path = true;   // interpolates along the short arc (toward −q when p·q < 0)
+  bool exact_slerp = false;    // claims to be exact slerp (constant angular velocity to rounding)
+  bool symmetric = true;       // f(p, q, t) = f(q, p, 1 − t) in exact arithmetic
+  bool monotone = true;        // the angle from p grows with t
+  bool endpoints = true;       // f(p, q, 0) = p and f(p, q, 1) = q' in exact arithmetic
+  bool known_defective = false;  // kept to show a published defect (the slide-46 transcription)
+  bool linear_blend = false;     // a (normalized) linear blend of p and q: lerp, nlerp
+};
+
+/// One interpolation method: result = f(p, q, t) for unit p, q and t ∈ [0, 1].
+template <class T>
+struct Interpolator {
+  std::string name;       // "slerp", "nlerp", "blow_article", ...
+  std::string functions;  // the library functions it calls, for the report
+  InterpolatorTraits traits;
+  std::function<Quat<T>(const Quat<T>&, const Quat<T>&, const T&)> fn;
+  /// The same method evaluated in Reference precision (for orient's own methods: the same
+  /// template instantiated for Reference). Its distance from exact slerp is the method's
+  /// approximation error in exact arithmetic at that very input, which the deviation law allows
+  /// on top of a rounding allowance. Empty for a method that claims to be exact slerp (then
+  /// the allowance is rounding only).
+  std::function<Quat<Reference>(const Quat<Reference>&, const Quat<Reference>&, const Reference&)> exact;
+};
+
+// ---- capability detection ------------------------------------------------------------------
+// clang-format off
+template <class B> concept HasMultiply = requires(Quat<typename B::scalar> q) { B::multiply(q, q); };
+template <class B> concept HasConjugate = requires(Quat<typename B::scalar> q) { B::conjugate(q); };
+template <class B> concept HasInverse = requires(Quat<typename B::scalar> q) { B::inverse(q); };
+template <class B> concept HasNormalize = requires(Quat<typename B::scalar> q) { B::normalize(q); };
+template <class B> concept HasRotate = requires(Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { B::rotate(q, v); };
+template <class B> concept HasRotateSandwich = requires(Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { B::rotate_sandwich(q, v); };
+template <class B> concept HasToMatrix = requires(Quat<typename B::scalar> q) { B::to_matrix(q); };
+template <class B> concept HasFromMatrix = requires(Mat3<typename B::scalar> m) { B::from_matrix(m); };
+template <class B> concept HasMatrixMultiply = requires(Mat3<typename B::scalar> m) { B::matrix_multiply(m, m); };
+template <class B> concept HasMatrixApply = requires(Mat3<typename B::scalar> m, Vec3<typename B::scalar> v) { B::matrix_apply(m, v); };
+template <class B> concept HasFromAxisAngle = requires(Vec3<typename B::scalar> v, typename B::scalar a) { B::from_axis_angle(v, a); };
+template <class B> concept HasToAxisAngle = requires(Quat<typename B::scalar> q) { B::to_axis_angle(q); };
+template <class B> concept HasFromRotationVector = requires(Vec3<typename B::scalar> v) { B::from_rotation_vector(v); };
+template <class B> concept HasToRotationVector = requires(Quat<typename B::scalar> q) { B::to_rotation_vector(q); };
+template <class B> concept HasRotationBetween = requires(Vec3<typename B::scalar> v) { B::rotation_between(v, v); };
+template <class B> concept HasNearestRotation = requires(Mat3<typename B::scalar> m) { B::nearest_rotation(m); };
+template <class B> concept HasOrthonormalize = requires(Mat3<typename B::scalar> m) { B::orthonormalize(m); };
+template <class B> concept HasTransforms = requires(Transform<typename B::scalar> a, Vec3<typename B::scalar> p) {
+  B::transform_apply(a, p); B::transform_compose(a, a); B::transform_inverse(a); };
+template <class B> concept HasEuler = requires { B::euler_conventions(); };
+template <class B> concept HasInterpolators = requires { B::interpolators(); };
+template <class B> concept ChecksBadInput = requires { requires B::checks_bad_input; };
+// clang-format on
+
+}  // namespace orientcheck

@@ -1,0 +1,17 @@
+// orientcheck/catalogue/axis_angle_laws.hpp — (being written)
+#pragma once
+
+#include "../backend.hpp"
+#include "../classify.hpp"
+#include "../generators.hpp"
+#include "../tolerance.hpp"
+#include "law.hpp"
+
+namespace orientcheck {
+
+template <class B>
+void add_axis_angle_laws(Registry& r) {
+  (void)r;
+}
+
+}  // namespace orientcheck

@@ -1,0 +1,4 @@
+// Generators instantiated for float (one file per type, so they compile in parallel).
+#include "instantiate_generators.hpp"
+
+OC_INSTANTIATE_GENERATORS(float)
