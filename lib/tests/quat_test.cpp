@@ -141,6 +141,20 @@ TYPED_TEST(QuatTest, BadInput) {
   EXPECT_TRUE(is_unit(normalized(Quat<T>{sub, sub, sub, sub})));
 }
 
+// Shrunk counterexamples of the property bad_input.non_unit_where_unit_expected: the sandwich
+// rotation with a quaternion of extreme norm overflowed (|q|·|p| → Inf, then NaN) or lost bits
+// to a subnormal q⁻¹. It now scales q first.
+TYPED_TEST(QuatTest, SandwichWithExtremeNorms) {
+  using T = TypeParam;
+  const Quat<T> u = normalized(Quat<T>{T(0.3), T(-0.5), T(0.7), T(0.2)});
+  const Vec3<T> p{T(0), T(0), T(-8)};
+  for (int e : {std::numeric_limits<T>::max_exponent - 3, std::numeric_limits<T>::min_exponent + 2}) {
+    const Quat<T> q = math::ldexp(T(1), e) * u;
+    // 64ε·|p|: the sandwich (two products and an inverse) against the closed form.
+    EXPECT_TRUE(near(rotate_sandwich(q, p), rotate(u, p), T(ulps<T>(64) * T(8)))) << e;
+  }
+}
+
 // Angles: rotation_angle and angle_between are accurate at 0 and π, and blind to the sign.
 TYPED_TEST(QuatTest, RotationAngleAtZeroAndPi) {
   using T = TypeParam;

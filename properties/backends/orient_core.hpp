@@ -50,6 +50,9 @@ struct OrientCore {
     return orient::interpolate_matrices(a, b, t);
   }
   static Mat3<T> lerp_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t) { return orient::lerp_matrices(a, b, t); }
+  static std::size_t align_keyframe_signs(std::vector<Quat<T>>& keys) {
+    return orient::align_keyframe_signs(std::span<Quat<T>>(keys));
+  }
   static constexpr bool checks_bad_input = true;
 
   static std::vector<EulerConvention<T>> euler_conventions() {
@@ -80,7 +83,9 @@ Interpolator<T> orient_method(std::string name, std::string functions, Interpola
   m.traits.exact_slerp = exact_slerp_claim;
   m.fn = [f](const Quat<T>& p, const Quat<T>& q, const T& t) { return f(p, q, t); };
   if (!exact_slerp_claim)
-    m.exact = [f](const Quat<Reference>& p, const Quat<Reference>& q, const Reference& t) { return f(p, q, t); };
+    m.exact = [f](const Quat<ReferenceFor<T>>& p, const Quat<ReferenceFor<T>>& q, const ReferenceFor<T>& t) {
+      return f(p, q, t);
+    };
   return m;
 }
 
@@ -98,10 +103,11 @@ std::vector<Interpolator<T>> OrientCore<T>::interpolators() {
   nlerp_traits.linear_blend = true;
   InterpolatorTraits no_norm = unit;   // Eberly: weights without normalization
   no_norm.normalizes = false;
-  InterpolatorTraits defective = unit;  // slide 46: t'(0) = 1 + k, not monotone
-  defective.endpoints = false;
-  defective.monotone = false;
+  InterpolatorTraits defective = unit;  // slide 46: t'(0) = 1 + k, t' not antisymmetric about 1/2
   defective.known_defective = true;
+  defective.symmetric = false;
+  defective.monotone = false;
+  defective.known_failures = {"endpoint_start", "symmetric", "monotone", "shortest_path"};
   const auto as_given = [](InterpolatorTraits tr) {
     tr.shortest_path = false;
     return tr;

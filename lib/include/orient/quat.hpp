@@ -151,11 +151,14 @@ inline Checked<Quat<T>> inverse_checked(const Quat<T>& q) {
 }
 
 /// Rotate p by q with the sandwich product q·(0, p)·q⁻¹ (the seed's slide 38).
-/// Valid for any nonzero q: the result is the rotation of p by normalized(q), because the
-/// scale of q cancels between q and q⁻¹. For q = 0 the result is NaN (q⁻¹ is undefined).
+/// Valid for any finite nonzero q: the result is the rotation of p by normalized(q), because the
+/// scale of q cancels between q and q⁻¹. q is first divided by its largest component (the
+/// division's rounding cancels too), so neither q·(0, p) nor q⁻¹ can overflow or lose bits to
+/// underflow for extreme |q|. For q = 0 the result is NaN (q⁻¹ is undefined).
 template <class T>
 inline Vec3<T> rotate_sandwich(const Quat<T>& q, const Vec3<T>& p) {
-  const Quat<T> r = q * Quat<T>{T(0), p.x, p.y, p.z} * inverse(q);
+  const Quat<T> s = q / detail::max_abs(q);
+  const Quat<T> r = s * Quat<T>{T(0), p.x, p.y, p.z} * inverse(s);
   return r.vec();
 }
 

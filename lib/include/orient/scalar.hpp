@@ -77,6 +77,7 @@ template <class T> inline T cos(const T& x) { using std::cos; return T(cos(x)); 
 template <class T> inline T tan(const T& x) { using std::tan; return T(tan(x)); }
 template <class T> inline T asin(const T& x) { using std::asin; return T(asin(x)); }
 template <class T> inline T acos(const T& x) { using std::acos; return T(acos(x)); }
+template <class T> inline T atan(const T& x) { using std::atan; return T(atan(x)); }
 template <class T> inline T atan2(const T& y, const T& x) { using std::atan2; return T(atan2(y, x)); }
 template <class T> inline T abs(const T& x) { using std::abs; return T(abs(x)); }
 template <class T> inline T fmod(const T& x, const T& y) { using std::fmod; return T(fmod(x, y)); }
@@ -106,7 +107,7 @@ template <class T> inline T square(const T& x) { return T(x * x); }
 /// (sin is computed to relative accuracy), so the direct quotient is as accurate as sin itself.
 template <class T>
 inline T sinc(const T& x) {
-  const T threshold = sqrt(sqrt(std::numeric_limits<T>::epsilon()));
+  static const T threshold = sqrt(sqrt(std::numeric_limits<T>::epsilon()));  // computed once per T
   if (abs(x) < threshold) return T(T(1) - x * x / T(6));
   return T(sin(x) / x);
 }

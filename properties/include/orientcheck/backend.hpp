@@ -76,6 +76,9 @@ struct InterpolatorTraits {
   bool monotone = true;        // the angle from p grows with t
   bool endpoints = true;       // f(p, q, 0) = p and f(p, q, 1) = q' in exact arithmetic
   bool known_defective = false;  // kept to show a published defect (the slide-46 transcription)
+  /// For a known-defective method: the laws (short names, e.g. "endpoint_start") it is known to
+  /// violate. They are run anyway and must fail: the suite has to keep catching the defect.
+  std::vector<std::string> known_failures;
   bool linear_blend = false;     // a (normalized) linear blend of p and q: lerp, nlerp
 };
 
@@ -91,7 +94,9 @@ struct Interpolator {
   /// approximation error in exact arithmetic at that very input, which the deviation law allows
   /// on top of a rounding allowance. Empty for a method that claims to be exact slerp (then
   /// the allowance is rounding only).
-  std::function<Quat<Reference>(const Quat<Reference>&, const Quat<Reference>&, const Reference&)> exact;
+  std::function<Quat<ReferenceFor<T>>(const Quat<ReferenceFor<T>>&, const Quat<ReferenceFor<T>>&,
+                                      const ReferenceFor<T>&)>
+      exact;
 };
 
 // ---- capability detection ------------------------------------------------------------------

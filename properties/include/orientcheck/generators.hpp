@@ -30,6 +30,8 @@
 #include <orient/quat.hpp>
 #include <orient/vec3.hpp>
 
+#include "show.hpp"
+
 namespace orientcheck::gen {
 
 using orient::Mat3;
@@ -43,6 +45,14 @@ inline constexpr int kFullSize = 100;
 template <class I>
 rc::Gen<I> uniform_int(I lo, I hi) {
   return rc::gen::resize(kFullSize, rc::gen::inRange<I>(lo, static_cast<I>(hi + 1)));
+}
+
+/// Draw a scalar from g inside a property, so that a counterexample shows it exactly (a hex
+/// float) instead of RapidCheck's 6 significant digits: use gen::draw(gen::unit_real<T>())
+/// where a bare *gen::unit_real<T>() would do.
+template <class T>
+T draw(const rc::Gen<T>& g) {
+  return (*rc::gen::map(g, [](T v) { return Exact<T>{v}; })).value;
 }
 
 /// The value k ulps (of T at x) away from x: k > 0 up, k < 0 down. Exact for built-in types

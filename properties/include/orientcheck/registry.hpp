@@ -87,6 +87,16 @@ inline rc::detail::TestParams run_params() {
   return params;
 }
 
+/// A RapidCheck listener that prints nothing: orientcheck reports failures itself (describe()),
+/// including the reproduce line, so RapidCheck's end-of-run summary (which would also list the
+/// expected failures of known-defective methods as if they were problems) is not wanted.
+class QuietListener : public rc::detail::TestListener {
+ public:
+  void onTestCaseFinished(const rc::detail::CaseDescription&) override {}
+  void onShrinkTried(const rc::detail::CaseDescription&, bool) override {}
+  void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
+};
+
 /// Run one property under `test_id` (the id RapidCheck's reproduce map uses).
 inline Outcome run(const Property& p, const std::string& test_id, const rc::detail::TestParams& params = run_params()) {
   Outcome out;
@@ -98,7 +108,9 @@ inline Outcome run(const Property& p, const std::string& test_id, const rc::deta
   rc::detail::TestMetadata meta;
   meta.id = test_id;
   meta.description = p.id;
-  const rc::detail::TestResult result = rc::detail::checkTestable(p.body, meta, params);
+  QuietListener quiet;
+  const rc::detail::TestResult result = rc::detail::checkProperty(rc::detail::toProperty(p.body), meta, params, quiet,
+                                                                  rc::detail::configuration().reproduce);
   if (result.is<rc::detail::SuccessResult>()) {
     const auto& s = result.get<rc::detail::SuccessResult>();
     out.status = Status::pass;
