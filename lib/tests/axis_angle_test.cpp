@@ -57,6 +57,26 @@ TYPED_TEST(AxisAngleTest, AccurateNearZeroAndNearPi) {
   EXPECT_TRUE(near(p1.axis, p2.axis, ulps<T>(1)));
 }
 
+// Found by the property axis_angle.angle_in_range_and_sign_blind (shrunk counterexample in float:
+// q = (1, 0x1p-149, 0, -0x1.6a8p-140), i.e. x = 1 and z = -724 smallest subnormals). |v| is then
+// subnormal and holds only ~10 significant bits, so v/|v| came out with |axis| = 1 + 2^-20 (float)
+// or 1 + 2^-48 (double); the axis must be normalized from the scaled v instead. For a type without
+// subnormals (MPFR) the same numbers at the smallest normal are harmless, and the test still holds.
+TYPED_TEST(AxisAngleTest, AxisIsUnitForSubnormalVectorPart) {
+  using T = TypeParam;
+  const T tiny = std::numeric_limits<T>::has_denorm == std::denorm_present ? std::numeric_limits<T>::denorm_min()
+                                                                            : (std::numeric_limits<T>::min)();
+  const Quat<T> q{T(1), tiny, T(0), T(T(-724) * tiny)};
+  for (const Quat<T>& p : {q, Quat<T>(-q)}) {
+    const AxisAngle<T> aa = axis_angle_from_quat(p);
+    // 4ε: a unit vector computed by one scaling and one division by a correctly rounded norm.
+    EXPECT_TRUE(near(norm(aa.axis), T(1), ulps<T>(4))) << hex(aa.axis);
+    // The direction of v, (1, 0, −724)/|·|, to the same 4ε.
+    EXPECT_TRUE(near(aa.axis, normalized(Vec3<T>{T(1), T(0), T(-724)}), ulps<T>(4))) << hex(aa.axis);
+    EXPECT_GT(aa.angle, T(0));
+  }
+}
+
 TYPED_TEST(AxisAngleTest, AngleOfQAndMinusQAgreeAndLieInZeroPi) {
   using T = TypeParam;
   const Quat<T> q = normalized(Quat<T>{T(-0.3), T(0.5), T(0.7), T(-0.2)});  // w < 0: angle > π as given

@@ -52,9 +52,12 @@ inline Checked<Quat<T>> quat_from_axis_angle_checked(const Vec3<T>& axis, const 
 /// The canonical axis–angle of the rotation q (any nonzero q; the scale cancels):
 ///   θ = 2·atan2(|v|, w) after choosing the sign with w ≥ 0,   axis = v/|v|.
 /// atan2 of the two parts keeps full relative accuracy at θ → 0 (where acos(w) would lose half
-/// the digits) and at θ → π (where asin(|v|) would). q and −q give the same result. Identity
-/// (|v| = 0) gives axis (1, 0, 0), angle 0. Defined result for bad input: q = 0 gives the
-/// identity's axis–angle; non-finite q gives NaN.
+/// the digits) and at θ → π (where asin(|v|) would). The axis is normalized(v), which divides
+/// the scaled v/max|vᵢ| by its own norm: dividing v by the norm |v| itself would leave the axis
+/// off unit length by up to the relative precision of |v|, which is far worse than ε when |v| is
+/// subnormal (found by the property axis_angle.angle_in_range_and_sign_blind). q and −q give the
+/// same result. Identity (|v| = 0) gives axis (1, 0, 0), angle 0. Defined result for bad input:
+/// q = 0 gives the identity's axis–angle; non-finite q gives NaN.
 template <class T>
 inline AxisAngle<T> axis_angle_from_quat(const Quat<T>& q_in) {
   const Quat<T> q = canonical(q_in);
@@ -65,7 +68,7 @@ inline AxisAngle<T> axis_angle_from_quat(const Quat<T>& q_in) {
     return {{nan, nan, nan}, nan};
   }
   if (s == T(0)) return {};
-  return {v / s, T(T(2) * math::atan2(s, q.w))};
+  return {normalized(v), T(T(2) * math::atan2(s, q.w))};
 }
 
 /// The rotation vector axis·angle of q, with angle ∈ [0, π] (the principal logarithm, ×2).
