@@ -5,6 +5,12 @@ find_package(rapidcheck CONFIG REQUIRED)
 # only declare them.
 add_library(orientcheck_properties STATIC
   src/generators_float.cpp src/generators_double.cpp src/generators_long_double.cpp src/generators_mpfr100.cpp)
+
+# The catalogue for orient's core, one file per scalar type.
+add_library(orientcheck_core_catalogues STATIC
+  src/catalogue_orient_float.cpp src/catalogue_orient_double.cpp src/catalogue_orient_long_double.cpp
+  src/catalogue_orient_mpfr100.cpp)
+target_link_libraries(orientcheck_core_catalogues PUBLIC orientcheck_properties PRIVATE orientcheck_warnings)
 add_library(orientcheck::properties ALIAS orientcheck_properties)
 target_include_directories(orientcheck_properties PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -13,5 +19,13 @@ target_link_libraries(orientcheck_properties PUBLIC orient::core orientcheck_mul
 target_link_libraries(orientcheck_properties PRIVATE orientcheck_warnings)
 
 add_executable(core_properties_test tests/core_properties_test.cpp)
-target_link_libraries(core_properties_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest)
+target_link_libraries(core_properties_test PRIVATE orientcheck_core_catalogues orientcheck_warnings GTest::gtest)
 gtest_discover_tests(core_properties_test PROPERTIES LABELS properties DISCOVERY_TIMEOUT 120)
+
+# The catalogue listing (properties/README.md embeds `orientcheck-properties --markdown`).
+add_executable(orientcheck-properties tools/list_properties.cpp)
+target_link_libraries(orientcheck-properties PRIVATE orientcheck_core_catalogues orientcheck_warnings)
+
+add_executable(properties_generators_test tests/generators_test.cpp)
+target_link_libraries(properties_generators_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest GTest::gtest_main)
+gtest_discover_tests(properties_generators_test PROPERTIES LABELS properties)
