@@ -29,3 +29,7 @@ target_link_libraries(orientcheck-properties PRIVATE orientcheck_core_catalogues
 add_executable(properties_generators_test tests/generators_test.cpp)
 target_link_libraries(properties_generators_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest GTest::gtest_main)
 gtest_discover_tests(properties_generators_test PROPERTIES LABELS properties)
+add_test(NAME properties_readme_is_current
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
+          -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeTable.cmake)
+set_tests_properties(properties_readme_is_current PROPERTIES LABELS properties)

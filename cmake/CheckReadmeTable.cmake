@@ -1,0 +1,18 @@
+# cmake -DTOOL=<orientcheck-properties> -DREADME=<properties/README.md> -P CheckReadmeTable.cmake
+# Fails when the generated catalogue table in the README differs from the tool's output.
+execute_process(COMMAND "${TOOL}" --markdown OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${TOOL} --markdown failed (${rc})")
+endif()
+file(READ "${README}" readme)
+string(FIND "${readme}" "<!-- BEGIN CATALOGUE -->\n" begin)
+string(FIND "${readme}" "<!-- END CATALOGUE -->" end)
+if(begin EQUAL -1 OR end EQUAL -1)
+  message(FATAL_ERROR "${README}: catalogue markers not found")
+endif()
+math(EXPR begin "${begin} + 25")
+math(EXPR length "${end} - ${begin}")
+string(SUBSTRING "${readme}" ${begin} ${length} committed)
+if(NOT committed STREQUAL generated)
+  message(FATAL_ERROR "${README} is out of date: regenerate the table between the CATALOGUE markers with\n  ${TOOL} --markdown")
+endif()
