@@ -139,6 +139,20 @@ inline void require(const Verdict& v, const std::string& context) {
   if (!v.ok) RC_FAIL(context + ": " + v.why);
 }
 
+/// A rotation-vector length: in (0, pi) (weight 1), tiny down to subnormal (1), pi minus a tiny
+/// amount (1), beyond pi up to 3 pi (1), or exactly 0 (1). Drawn exactly (hex in counterexamples).
+template <class T>
+T draw_rotation_vector_length() {
+  const T p = orient::pi<T>();
+  switch (*gen::uniform_int<int>(0, 4)) {
+    case 0: return gen::draw(gen::real_in<T>(T(0), p));
+    case 1: return gen::draw(gen::tiny_angle<T>());
+    case 2: return T(p - gen::draw(gen::tiny_angle<T>()));
+    case 3: return gen::draw(gen::real_in<T>(p, T(T(3) * p)));
+    default: return T(0);
+  }
+}
+
 }  // namespace axis_angle_detail
 
 template <class B>
@@ -301,15 +315,7 @@ void add_axis_angle_laws(Registry& r) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
         const Vec3<T> d = *gen::axis<T>();
-        const T p = orient::pi<T>();
-        T len(0);
-        switch (*gen::uniform_int<int>(0, 4)) {
-          case 0: len = *gen::real_in<T>(T(0), p); break;
-          case 1: len = *gen::tiny_angle<T>(); break;
-          case 2: len = T(p - *gen::tiny_angle<T>()); break;
-          case 3: len = *gen::real_in<T>(p, T(T(3) * p)); break;
-          default: len = T(0);
-        }
+        const T len = ad::draw_rotation_vector_length<T>();
         const Vec3<T> rv = len * d;
         ad::tag_angle(orient::norm(rv));
         const Quat<T> want =
@@ -334,14 +340,7 @@ void add_axis_angle_laws(Registry& r) {
         namespace ad = axis_angle_detail;
         const Vec3<T> d = *gen::uniform_direction<T>();
         const T p = orient::pi<T>();
-        T len(0);
-        switch (*gen::uniform_int<int>(0, 4)) {
-          case 0: len = *gen::real_in<T>(T(0), p); break;
-          case 1: len = *gen::tiny_angle<T>(); break;
-          case 2: len = T(p - *gen::tiny_angle<T>()); break;
-          case 3: len = *gen::real_in<T>(p, T(T(3) * p)); break;
-          default: len = T(0);
-        }
+        const T len = ad::draw_rotation_vector_length<T>();
         const Vec3<T> rv = len * d;
         const T n = orient::norm(rv);
         ad::tag_angle(n);

@@ -239,6 +239,16 @@ R lerp_slerp_separation(const EulerSequence& s, const EulerAngles<R>& e0, const 
   return orient::angle_between(orient::normalized(orient::quat_from_euler(s, mid)), orient::normalized(q0 + q1));
 }
 
+/// Angles anywhere in [-pi, pi]^3 (weight 2) or at/near gimbal lock for s (weight 1).
+template <class T>
+EulerAngles<T> draw_anywhere_or_near_lock(const EulerSequence& s) {
+  const T p = orient::pi<T>();
+  if (*gen::uniform_int<int>(0, 2) < 2)
+    return EulerAngles<T>{{gen::draw(gen::real_in<T>(T(-p), p)), gen::draw(gen::real_in<T>(T(-p), p)),
+                           gen::draw(gen::real_in<T>(T(-p), p))}};
+  return draw_near_lock<T>(s);
+}
+
 }  // namespace euler_detail
 
 template <class B>
@@ -315,11 +325,7 @@ void add_euler_laws(Registry& r) {
         const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto&) { return true; }), "convention");
         if (c == nullptr) return;
         const EulerSequence s = c->sequence;
-        const T p = orient::pi<T>();
-        const EulerAngles<T> e = *gen::uniform_int<int>(0, 2) < 2
-                                     ? EulerAngles<T>{{gen::draw(gen::real_in<T>(T(-p), p)), gen::draw(gen::real_in<T>(T(-p), p)),
-                                                       gen::draw(gen::real_in<T>(T(-p), p))}}
-                                     : ed::draw_near_lock<T>(s);
+        const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(s);
         const auto axis_q = [](orient::Axis a, const T& angle) {
           Vec3<T> u{T(0), T(0), T(0)};
           u[orient::axis_index(a)] = T(1);
@@ -350,11 +356,7 @@ void add_euler_laws(Registry& r) {
                                  "convention whose reversed sequence is also listed");
         if (c == nullptr) return;
         const EulerConvention<T>* rev = partner(*c);
-        const T p = orient::pi<T>();
-        const EulerAngles<T> e = *gen::uniform_int<int>(0, 2) < 2
-                                     ? EulerAngles<T>{{gen::draw(gen::real_in<T>(T(-p), p)), gen::draw(gen::real_in<T>(T(-p), p)),
-                                                       gen::draw(gen::real_in<T>(T(-p), p))}}
-                                     : ed::draw_near_lock<T>(c->sequence);
+        const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(c->sequence);
         ed::require(rotations_close(c->to_quat(e), rev->to_quat(orient::reversed(e)), ulps<T>(16)),
                     ed::label(*c) + " vs " + ed::label(*rev) + " at " + ed::exact_angles(e));
       });
@@ -556,11 +558,7 @@ void add_euler_laws(Registry& r) {
         const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto&) { return true; }), "convention");
         if (c == nullptr) return;
         const EulerSequence s = c->sequence;
-        const T p = orient::pi<T>();
-        const EulerAngles<T> a0 = *gen::uniform_int<int>(0, 2) < 2
-                                      ? EulerAngles<T>{{gen::draw(gen::real_in<T>(T(-p), p)), gen::draw(gen::real_in<T>(T(-p), p)),
-                                                        gen::draw(gen::real_in<T>(T(-p), p))}}
-                                      : ed::draw_near_lock<T>(s);
+        const EulerAngles<T> a0 = ed::draw_anywhere_or_near_lock<T>(s);
         const std::size_t i = *gen::uniform_int<std::size_t>(0, 2);
         RC_TAG(i == 0 ? "first angle moves" : (i == 1 ? "middle angle moves" : "third angle moves"));
         EulerAngles<T> a1 = a0;
