@@ -33,3 +33,13 @@ add_test(NAME properties_readme_is_current
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
           -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeTable.cmake)
 set_tests_properties(properties_readme_is_current PROPERTIES LABELS properties)
+
+# Third-party library backends: each properties/backends/<lib>.cmake adds its adapter's unit
+# tests and catalogue instantiations (CTest label: conformance).
+option(ORIENTCHECK_BUILD_CONFORMANCE "Build the third-party library backends (properties/backends/)" ON)
+if(ORIENTCHECK_BUILD_CONFORMANCE)
+  file(GLOB ORIENTCHECK_BACKEND_SCRIPTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cmake")
+  foreach(script IN LISTS ORIENTCHECK_BACKEND_SCRIPTS)
+    include("${script}")
+  endforeach()
+endif()
