@@ -43,13 +43,6 @@ template <class B> concept HasMatrixLerp = requires(Mat3<typename B::scalar> m, 
   B::lerp_matrices(m, m, t); };
 // clang-format on
 
-/// A scalar drawn from `g` (inside a property) that prints exactly, as a hex float, in a
-/// counterexample (RapidCheck's own display of a double has 6 digits).
-template <class T>
-T draw_exactly(rc::Gen<T> g) {
-  return (*rc::gen::map(std::move(g), [](T v) { return Exact<T>{v}; })).value;
-}
-
 /// ‖a − b‖_F.
 template <class T>
 T frobenius_distance(const Mat3<T>& a, const Mat3<T>& b) {
@@ -98,11 +91,11 @@ std::pair<Quat<T>, Quat<T>> draw_separated_pair(T& theta, const T& min_deficit) 
   const bool approach_pi = *rc::gen::arbitrary<bool>();
   const T top = T(orient::pi<T>() - min_deficit);
   if (approach_pi) {
-    const T deficit = min_deficit == T(0) ? draw_exactly(gen::tiny_angle<T>())
-                                          : T(min_deficit * draw_exactly(gen::log_uniform<T>(0, 10)));
+    const T deficit = min_deficit == T(0) ? gen::draw(gen::tiny_angle<T>())
+                                          : T(min_deficit * gen::draw(gen::log_uniform<T>(0, 10)));
     theta = T(orient::pi<T>() - deficit);
   } else {
-    theta = draw_exactly(gen::real_in<T>(T(0.125), top));
+    theta = gen::draw(gen::real_in<T>(T(0.125), top));
   }
   return {q0, orient::normalized(q0 * orient::quat_from_axis_angle(axis, theta))};
 }
@@ -205,9 +198,9 @@ void add_matrix_laws(Registry& r) {
       "nearest_rotation", "nearest_rotation", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> q = *gen::rotation<T>();
-        const T size = matrix_laws_detail::draw_exactly(gen::log_uniform<T>(-40, -4));
+        const T size = gen::draw(gen::log_uniform<T>(-40, -4));
         T e[6];
-        for (T& v : e) v = T(size * T(matrix_laws_detail::draw_exactly(gen::real_in<T>(T(-1), T(1)))));
+        for (T& v : e) v = T(size * T(gen::draw(gen::real_in<T>(T(-1), T(1)))));
         const Mat3<T> s = Mat3<T>::from_rows({e[0], e[1], e[2]}, {e[1], e[3], e[4]}, {e[2], e[4], e[5]});
         const Mat3<T> rot = orient::matrix_from_quat(q);
         const Mat3<T> m = rot * (Mat3<T>::identity() + s);
@@ -276,7 +269,7 @@ void add_matrix_laws(Registry& r) {
       "within 3 eps (|v|^2 with 5 roundings, the square root halving that, one division)",
       "orthonormalize", "orthonormalize", [](auto tag) {
         OC_BACKEND(tag);
-        const T scale = matrix_laws_detail::draw_exactly(gen::log_uniform<T>(-20, 20));
+        const T scale = gen::draw(gen::log_uniform<T>(-20, 20));
         const Mat3<T> m = scale * *gen::near_rotation_matrix<T>();
         matrix_laws_detail::tag_orthogonality(T(T(1) / scale) * m);
         OC_ASSERT(vectors_close(BK::orthonormalize(m).column(0), orient::normalized(m.column(0)), ulps<T>(8), T(1)));
@@ -337,7 +330,7 @@ void add_matrix_laws(Registry& r) {
       "interpolate_matrices", "interpolate_matrices", [](auto tag) {
         OC_BACKEND(tag);
         const auto [q0, q1] = *gen::rotation_pair<T>();
-        const T t = matrix_laws_detail::draw_exactly(gen::unit_real<T>());
+        const T t = gen::draw(gen::unit_real<T>());
         tag_pair(q0, q1);
         const Mat3<T> got = BK::interpolate_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), t);
         OC_ASSERT(matrix_laws_detail::rotation_within(got, ulps<T>(48)));

@@ -24,13 +24,6 @@ namespace orientcheck {
 
 namespace transform_laws_detail {
 
-/// A scalar drawn from `g` (inside a property) that prints exactly, as a hex float, in a
-/// counterexample (RapidCheck's own display of a double has 6 digits).
-template <class T>
-T draw_exactly(rc::Gen<T> g) {
-  return (*rc::gen::map(std::move(g), [](T v) { return Exact<T>{v}; })).value;
-}
-
 /// The transform generator, drawn part by part inside a property (so each part appears in the
 /// counterexample, printed exactly; there is no showValue for Transform): translation
 /// gen::vector (lengths 2^-20 .. 2^20, exact axes), rotation gen::rotation (uniform with the near
@@ -41,7 +34,7 @@ Transform<T> draw_transform() {
   Transform<T> a;
   a.translation = *gen::vector<T>();
   a.rotation = *gen::rotation<T>();
-  a.scale = draw_exactly(gen::log_uniform<T>(-4, 4));
+  a.scale = gen::draw(gen::log_uniform<T>(-4, 4));
   return a;
 }
 

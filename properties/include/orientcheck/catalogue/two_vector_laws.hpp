@@ -33,13 +33,6 @@ namespace orientcheck {
 
 namespace two_vector_laws_detail {
 
-/// A scalar drawn from `g` (inside a property) that prints exactly, as a hex float, in a
-/// counterexample (RapidCheck's own display of a double has 6 digits).
-template <class T>
-T draw_exactly(rc::Gen<T> g) {
-  return (*rc::gen::map(std::move(g), [](T v) { return Exact<T>{v}; })).value;
-}
-
 /// The angle between the directions of a and b, 2·atan2(|â − b̂|, |â + b̂|): accurate to a few ε
 /// absolute at every angle (acos(â·b̂) would lose half the digits near 0 and π).
 template <class T>
@@ -149,7 +142,7 @@ void add_two_vector_laws(Registry& r) {
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
         const Vec3<T> a = *gen::vector<T>();
-        const T k = d::draw_exactly(gen::log_uniform<T>(-20, 20));
+        const T k = gen::draw(gen::log_uniform<T>(-20, 20));
         d::tag_axis_class(a);
         const Vec3<T> b = k * a;
         RC_CLASSIFY(orient::norm(orient::cross(orient::normalized(a), orient::normalized(b))) == T(0),
