@@ -5,7 +5,7 @@
 # Eigen's own headers do not trip our -Werror warning set, which stays as it is.
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 
-add_library(orientcheck_eigen_catalogues STATIC src/catalogue_eigen.cpp)
+add_library(orientcheck_eigen_catalogues STATIC src/catalogue_eigen_float.cpp src/catalogue_eigen_double.cpp)
 target_link_libraries(orientcheck_eigen_catalogues PUBLIC orientcheck_properties PRIVATE Eigen3::Eigen orientcheck_warnings)
 
 add_executable(eigen_adapter_test tests/eigen_adapter_test.cpp)

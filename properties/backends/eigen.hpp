@@ -47,6 +47,7 @@
 // orient's bad-input behaviour) are not defined, so their properties are n/a.
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -194,6 +195,22 @@ struct Eigen3Backend {
 
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+
+  /// The Eigen function behind each capability (Euler conventions and interpolators carry their own).
+  static std::map<std::string, std::string> library_functions() {
+    return {{"multiply", "Eigen::Quaternion::operator*(Quaternion)"},
+            {"conjugate", "Eigen::Quaternion::conjugate()"},
+            {"inverse", "Eigen::Quaternion::inverse()"},
+            {"normalize", "Eigen::Quaternion::normalized()"},
+            {"rotate", "Eigen::Quaternion::operator*(Vector3) (_transformVector)"},
+            {"to_matrix", "Eigen::Quaternion::toRotationMatrix()"},
+            {"from_matrix", "Eigen::Quaternion(const MatrixBase&)"},
+            {"matrix_multiply", "Eigen::Matrix3 operator*(Matrix3)"},
+            {"matrix_apply", "Eigen::Matrix3 operator*(Vector3)"},
+            {"from_axis_angle", "Eigen::Quaternion(AngleAxis(angle, axis))"},
+            {"to_axis_angle", "Eigen::AngleAxis(Quaternion)"},
+            {"rotation_between", "Eigen::Quaternion::FromTwoVectors(a, b)"}};
+  }
 };
 
 template <class T>

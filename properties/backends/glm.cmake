@@ -14,5 +14,5 @@ target_link_libraries(glm_adapter_test PRIVATE orientcheck::properties orientche
                                                GTest::gtest_main)
 gtest_discover_tests(glm_adapter_test PROPERTIES LABELS conformance)
 
-add_library(orientcheck_glm_catalogues STATIC src/catalogue_glm.cpp)
+add_library(orientcheck_glm_catalogues STATIC src/catalogue_glm_float.cpp src/catalogue_glm_double.cpp)
 target_link_libraries(orientcheck_glm_catalogues PUBLIC orientcheck_properties PRIVATE orientcheck_glm orientcheck_warnings)

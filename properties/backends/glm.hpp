@@ -33,6 +33,7 @@
 #include <glm/gtx/orthonormalize.hpp>
 #include <glm/gtx/quaternion.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -178,6 +179,26 @@ struct GlmBackend {
 
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+
+  /// The glm function behind each capability (Euler conventions and interpolators carry their own).
+  static std::map<std::string, std::string> library_functions() {
+    return {{"multiply", "glm::qua operator*(qua, qua)"},
+            {"conjugate", "glm::conjugate(qua)"},
+            {"inverse", "glm::inverse(qua)"},
+            {"normalize", "glm::normalize(qua)"},
+            {"rotate", "glm::qua operator*(qua, vec3)"},
+            {"rotate_sandwich", "glm::qua operator*(qua, qua), glm::inverse(qua)"},
+            {"to_matrix", "glm::mat3_cast(qua)"},
+            {"from_matrix", "glm::quat_cast(mat3)"},
+            {"matrix_multiply", "glm::mat3 operator*(mat3, mat3)"},
+            {"matrix_apply", "glm::mat3 operator*(mat3, vec3)"},
+            {"from_axis_angle", "glm::angleAxis(angle, axis)"},
+            {"to_axis_angle", "glm::angle(qua), glm::axis(qua)"},
+            {"from_rotation_vector", "glm::exp(qua)"},
+            {"to_rotation_vector", "glm::log(qua)"},
+            {"rotation_between", "glm::rotation(vec3, vec3) (inputs normalized by orient::normalized)"},
+            {"orthonormalize", "glm::orthonormalize(mat3)"}};
+  }
 };
 
 // Euler conventions. Each mapping was established numerically (50 random angle triples, all

@@ -30,9 +30,17 @@
 //   interpolators() -> std::vector<Interpolator<T>>          the library's interpolation methods
 //   checks_bad_input = true                     the backend implements orient's documented
 //                                               bad-input behaviour (only orient's core does)
+//   library_functions() -> std::map<std::string, std::string>
+//                                               for each capability above that the backend
+//                                               defines ("multiply", "rotate", ...), the library
+//                                               function(s) it calls ("Eigen::Quaternion::operator*").
+//                                               The conformance report names these beside every
+//                                               failure; every third-party backend has it.
 #pragma once
 
+#include <concepts>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -122,6 +130,7 @@ template <class B> concept HasTransforms = requires(Transform<typename B::scalar
   B::transform_apply(a, p); B::transform_compose(a, a); B::transform_inverse(a); };
 template <class B> concept HasEuler = requires { B::euler_conventions(); };
 template <class B> concept HasInterpolators = requires { B::interpolators(); };
+template <class B> concept HasLibraryFunctions = requires { { B::library_functions() } -> std::convertible_to<std::map<std::string, std::string>>; };
 template <class B> concept ChecksBadInput = requires { requires B::checks_bad_input; };
 // clang-format on
 

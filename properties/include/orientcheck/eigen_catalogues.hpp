@@ -1,10 +1,10 @@
 // orientcheck/eigen_catalogues.hpp — the catalogue instantiated for Eigen 3.4
-// (backends/eigen.hpp), in float and double, compiled once in src/catalogue_eigen.cpp.
+// (backends/eigen.hpp), in float and double (src/catalogue_eigen_<type>.cpp).
 #pragma once
 
-#include "registry.hpp"
+#include "backend_catalogue.hpp"
 
 namespace orientcheck {
-Registry eigen_catalogue_float();
-Registry eigen_catalogue_double();
+BackendCatalogue eigen_catalogue_float();
+BackendCatalogue eigen_catalogue_double();
 }  // namespace orientcheck

@@ -1,10 +1,11 @@
 // orientcheck/glm_catalogues.hpp — the catalogue instantiated for glm (backends/glm.hpp), in
-// the two scalar types glm supports (its quaternion functions static_assert is_iec559).
+// the two scalar types glm supports (its quaternion functions static_assert is_iec559);
+// src/catalogue_glm_<type>.cpp.
 #pragma once
 
-#include "registry.hpp"
+#include "backend_catalogue.hpp"
 
 namespace orientcheck {
-Registry glm_catalogue_float();
-Registry glm_catalogue_double();
+BackendCatalogue glm_catalogue_float();
+BackendCatalogue glm_catalogue_double();
 }  // namespace orientcheck

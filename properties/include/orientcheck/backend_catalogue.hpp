@@ -1,0 +1,37 @@
+// orientcheck/backend_catalogue.hpp — one third-party backend at one precision, as the
+// conformance command sees it: the library's name and version, the library functions behind
+// each capability, and the whole catalogue instantiated for it.
+//
+// Each library's src/catalogue_<lib>.cpp defines `std::vector<BackendCatalogue> <lib>_catalogues()`
+// (declared in <lib>_catalogues.hpp) with one make_backend_catalogue<Backend<T>>() per scalar type
+// the library has. Instantiating the catalogue is the expensive part of the build (minutes per
+// backend and type), which is why it happens once, in that file.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <type_traits>
+
+#include "backend.hpp"
+#include "registry.hpp"
+
+namespace orientcheck {
+
+struct BackendCatalogue {
+  std::string library;    // B::name: "eigen", "glm", ...
+  std::string version;    // B::version(): the library's own version macros
+  std::string precision;  // "float", "double", "long double"
+  std::map<std::string, std::string> library_functions;  // capability → library function(s)
+  std::function<Registry()> make;  // the whole catalogue for this backend
+};
+
+template <class T>
+constexpr const char* precision_name() {
+  if constexpr (std::is_same_v<T, float>) return "float";
+  else if constexpr (std::is_same_v<T, double>) return "double";
+  else if constexpr (std::is_same_v<T, long double>) return "long double";
+  else return "multiprecision";
+}
+
+}  // namespace orientcheck

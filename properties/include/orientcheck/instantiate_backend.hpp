@@ -1,0 +1,23 @@
+// orientcheck/instantiate_backend.hpp — make_backend_catalogue<B>(): the whole catalogue for a
+// third-party backend B, packaged for the conformance command. Include it only from the
+// src/catalogue_<lib>.cpp file that instantiates it (it pulls in every law).
+#pragma once
+
+#include "backend_catalogue.hpp"
+#include "catalogue.hpp"
+
+namespace orientcheck {
+
+template <class B>
+BackendCatalogue make_backend_catalogue() {
+  static_assert(HasLibraryFunctions<B>, "a third-party backend lists the library functions it calls (backend.hpp)");
+  BackendCatalogue c;
+  c.library = std::string(B::name);
+  c.version = B::version();
+  c.precision = precision_name<typename B::scalar>();
+  c.library_functions = B::library_functions();
+  c.make = [] { return catalogue<B>(); };
+  return c;
+}
+
+}  // namespace orientcheck
