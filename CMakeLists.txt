@@ -57,3 +57,7 @@ endif()
 if(ORIENTCHECK_BUILD_PROPERTIES)
   add_subdirectory(properties)
 endif()
+# The command line needs the catalogues of every backend (properties/, ORIENTCHECK_BUILD_CONFORMANCE).
+if(TARGET orientcheck_backends)
+  add_subdirectory(cli)
+endif()

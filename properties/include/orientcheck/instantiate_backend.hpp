@@ -5,6 +5,7 @@
 
 #include "backend_catalogue.hpp"
 #include "catalogue.hpp"
+#include "traced.hpp"
 
 namespace orientcheck {
 
@@ -16,7 +17,9 @@ BackendCatalogue make_backend_catalogue() {
   c.version = B::version();
   c.precision = precision_name<typename B::scalar>();
   c.library_functions = B::library_functions();
-  c.make = [] { return catalogue<B>(); };
+  // Traced<B>: B's calls, recorded with orient's Reference-precision answers when a failed
+  // case is replayed (traced.hpp); untraced, exactly B.
+  c.make = [] { return catalogue<Traced<B>>(); };
   return c;
 }
 

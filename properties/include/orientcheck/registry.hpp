@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -73,6 +74,7 @@ struct Outcome {
   std::string message;                                        // failure description or n/a reason
   std::vector<std::pair<std::string, std::string>> counterexample;  // (type, exact value) per input
   std::string reproduce;                                      // RC_PARAMS="reproduce=..." value
+  std::optional<rc::detail::Reproduce> shrunk_case;           // the failing case, for replay()
   std::map<std::vector<std::string>, int> tags;               // RC_TAG/RC_CLASSIFY distribution
 };
 
@@ -123,6 +125,7 @@ inline Outcome run(const Property& p, const std::string& test_id, const rc::deta
     out.message = f.description;
     out.counterexample = f.counterExample;
     out.reproduce = rc::detail::reproduceMapToString({{test_id, f.reproduce}});
+    out.shrunk_case = f.reproduce;
   } else if (result.is<rc::detail::GaveUpResult>()) {
     const auto& g = result.get<rc::detail::GaveUpResult>();
     out.status = Status::gave_up;
@@ -131,6 +134,37 @@ inline Outcome run(const Property& p, const std::string& test_id, const rc::deta
   } else {
     out.status = Status::error;
     out.message = result.get<rc::detail::Error>().description;
+  }
+  return out;
+}
+
+/// Run a failed property's shrunk case once more (and only it), e.g. with tracing switched on.
+/// `before_case` is called before every evaluation of the body (RapidCheck may evaluate the
+/// body more than once while it replays the shrink path).
+inline Outcome replay(const Property& p, const std::string& test_id, const rc::detail::Reproduce& shrunk_case,
+                      const std::function<void()>& before_case, const rc::detail::TestParams& params = run_params()) {
+  Outcome out;
+  if (!p.applicable()) return out;
+  rc::detail::TestMetadata meta;
+  meta.id = test_id;
+  meta.description = p.id;
+  QuietListener quiet;
+  const auto body = p.body;
+  const std::function<void()> wrapped = [body, before_case] {
+    before_case();
+    body();
+  };
+  const rc::detail::TestResult result = rc::detail::checkProperty(rc::detail::toProperty(wrapped), meta, params, quiet,
+                                                                  {{test_id, shrunk_case}});
+  if (result.is<rc::detail::FailureResult>()) {
+    const auto& f = result.get<rc::detail::FailureResult>();
+    out.status = Status::fail;
+    out.message = f.description;
+    out.counterexample = f.counterExample;
+  } else if (result.is<rc::detail::SuccessResult>()) {
+    out.status = Status::pass;
+  } else {
+    out.status = Status::error;
   }
   return out;
 }

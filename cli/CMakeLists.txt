@@ -1,0 +1,28 @@
+# build/bin/orientcheck: the suite's command line (CLI11, fmt, nlohmann-json from Debian).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_executable(orientcheck main.cpp conformance.cpp)
+target_link_libraries(orientcheck PRIVATE orientcheck_backends orientcheck_core_catalogues CLI11::CLI11 fmt::fmt
+                                          nlohmann_json::nlohmann_json orientcheck_warnings)
+# GCC 12 reports a -Wnull-dereference false positive inside libstdc++'s std::string when it
+# inlines CLI11's option parsing (basic_string.h:234, _M_dataplus._M_p): not our code and not a
+# real null pointer; the rest of the warning set stays.
+# (a source property, so that it comes after the warning set's -Wnull-dereference).
+set_source_files_properties(main.cpp conformance.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+
+# The small conformance run of CTest label conformance: every backend and property at 20 cases,
+# twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
+add_test(NAME conformance_small_run
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/conformance-run
+          -DCASES=20 -P ${PROJECT_SOURCE_DIR}/cmake/CheckConformanceRun.cmake)
+set_tests_properties(conformance_small_run PROPERTIES LABELS conformance TIMEOUT 1200)
+foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--no-such-flag" "--properties;nosuchlaw")
+  string(REPLACE ";" "_" name "${bad}")
+  string(REGEX REPLACE "[^A-Za-z0-9_]" "" name "${name}")
+  add_test(NAME conformance_usage_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:orientcheck>;conformance;${bad};--out-dir;-"
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
+  set_tests_properties(conformance_usage_error_${name} PROPERTIES LABELS conformance)
+endforeach()

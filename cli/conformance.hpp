@@ -1,0 +1,36 @@
+// cli/conformance.hpp — `orientcheck conformance`: the property catalogue on every backend at a
+// fixed seed and case count, with every failure replayed against orient in MPFR precision,
+// written as reports/conformance.json and reports/conformance.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace orientcheck::cli {
+
+struct ConformanceOptions {
+  std::uint64_t seed = 20261213;   // RapidCheck seed of every property
+  int cases = 1000;                // successful cases per property
+  std::vector<std::string> libraries;   // empty: all (and orient's core)
+  std::vector<std::string> precisions;  // empty: all
+  std::vector<std::string> properties;  // empty: all; an entry ending in '*' is a prefix
+  std::string out_dir = "reports";      // conformance.json and conformance.md go here
+  std::string json_path;                // overrides out_dir/conformance.json ("-": none)
+  std::string markdown_path;            // overrides out_dir/conformance.md ("-": none)
+  bool list = false;                    // list the backends and exit
+  bool verbose = false;                 // print each failure's account on stderr
+};
+
+/// Register the subcommand on `app`; the callback runs it and stores the exit code.
+void add_conformance_command(CLI::App& app, int& exit_code);
+
+/// Run with the given options; returns the process exit code (0: the run completed, whatever
+/// the third-party findings; 1: orient's own core failed a law; 2: bad options / unwritable output).
+int run_conformance(const ConformanceOptions& options);
+
+}  // namespace orientcheck::cli

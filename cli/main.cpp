@@ -1,0 +1,26 @@
+// orientcheck — the command line of the suite (build/bin/orientcheck).
+//   orientcheck conformance [options]   the property catalogue on every library (cli/conformance.cpp)
+// Exit codes: 0 success, 1 orient's own core failed, 2 usage or I/O error.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "conformance.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"orientcheck: property-based verification and accuracy study of 3D orientation code"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  orientcheck::cli::add_conformance_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and usage
+    return 2;
+  }
+  return exit_code;
+}

@@ -1,0 +1,25 @@
+# A small conformance run, twice with the same seed: it must complete (exit 0: orient's own
+# core passes every law; third-party findings do not fail it), write both reports, and give
+# byte-identical JSON and Markdown both times (the report is deterministic).
+#   cmake -DTOOL=<orientcheck> -DOUT=<dir> -DCASES=<n> -P CheckConformanceRun.cmake
+foreach(run IN ITEMS a b)
+  execute_process(COMMAND "${TOOL}" conformance --cases ${CASES} --out-dir "${OUT}/${run}"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "orientcheck conformance exited with ${rc}:\n${out}\n${err}")
+  endif()
+  foreach(f IN ITEMS conformance.json conformance.md)
+    if(NOT EXISTS "${OUT}/${run}/${f}")
+      message(FATAL_ERROR "orientcheck conformance did not write ${OUT}/${run}/${f}")
+    endif()
+  endforeach()
+endforeach()
+foreach(f IN ITEMS conformance.json conformance.md)
+  file(READ "${OUT}/a/${f}" first)
+  file(READ "${OUT}/b/${f}" second)
+  if(NOT first STREQUAL second)
+    message(FATAL_ERROR "two runs with the same seed wrote different ${f} (${OUT}/a, ${OUT}/b)")
+  endif()
+endforeach()
+string(JSON schema GET "${first}" schema)
+message(STATUS "conformance run deterministic; schema ${schema}")

@@ -1,0 +1,704 @@
+// orientcheck/traced.hpp — Traced<B>: a backend wrapper that, when tracing is switched on,
+// records every library call a law makes together with orient's answer for the same exact
+// inputs computed in Reference precision (MPFR, ReferenceFor<T>), and the error between them.
+//
+// This is what turns a failed law into a finding that is proven to be the library's: the
+// conformance command replays a failure's shrunk case once with tracing on, and every call of
+// the library in that case is listed with
+//   inputs    — exactly as passed (hex floats);
+//   observed  — the library's result (through the adapter);
+//   expected  — orient's result for the same inputs, evaluated in ReferenceFor<T> and rounded
+//               once to T for display (the error is measured before that rounding);
+//   error     — in the measure that fits the result (rotation angle, relative error, ...),
+//               in radians / units and in multiples of T's ε, and a kind.
+// Switched off (the default, and during the whole randomized run), Traced<B> costs one branch
+// per call: it calls B and returns B's result unchanged.
+//
+// Traced<B> has exactly B's capabilities: each member is constrained on B having it, so the
+// catalogue's capability concepts (backend.hpp) see the same backend.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <orient/axis_angle.hpp>
+#include <orient/euler.hpp>
+#include <orient/interpolate.hpp>
+#include <orient/nearest_rotation.hpp>
+#include <orient/quat_matrix.hpp>
+#include <orient/transform.hpp>
+#include <orient/two_vectors.hpp>
+
+#include "backend.hpp"
+#include "scalars.hpp"
+#include "show.hpp"
+
+namespace orientcheck {
+
+/// How far a library's answer is from orient's Reference-precision answer, in words.
+/// Ordered by severity (the conformance report ranks findings by it).
+enum class ErrorKind {
+  agrees = 0,          // within 4 ε of the reference: as good as a correctly rounded result
+  lost_precision = 1,  // more than 4 ε, less than the thresholds below
+  wrong_branch = 2,    // Euler angles that represent the right rotation, outside the promised ranges / another branch
+  wrong_rotation = 3,  // a rotation (or vector) off by more than 1e-3 rad (relative)
+  garbage = 4,         // a quaternion off unit by more than 1e-3, a wrong value (relative error > 1e-3) of an algebraic result
+  not_finite = 5,      // NaN or Inf where the reference is finite
+};
+
+inline const char* to_string(ErrorKind k) {
+  switch (k) {
+    case ErrorKind::agrees: return "agrees";
+    case ErrorKind::lost_precision: return "lost precision";
+    case ErrorKind::wrong_branch: return "wrong branch";
+    case ErrorKind::wrong_rotation: return "wrong rotation";
+    case ErrorKind::garbage: return "garbage";
+    case ErrorKind::not_finite: return "NaN/Inf";
+  }
+  return "?";
+}
+
+/// Thresholds of the kinds. 4 ε: a handful of correctly rounded operations; a library that is
+/// within it on every call of a failed law has not been shown to be wrong there (the finding is
+/// then "not attributed"). 1e-3 (radians, or relative): 0.057°, or a 0.1 % scale change of every
+/// rotated vector — far above rounding in float (ε = 1.2e-7) and visible on screen; below it an
+/// error is "lost precision", above it the result is a different rotation / a wrong value.
+inline constexpr double agrees_ulps = 4;
+inline constexpr double wrong_threshold = 1e-3;
+
+/// One library call in a replayed case.
+struct TraceEntry {
+  std::string capability;  // "rotate", "euler.from_quat[intrinsic x-y-z]", "interpolate[slerp]"
+  std::string functions;   // the library functions of an Euler convention / interpolator ("" otherwise)
+  std::string inputs;      // exact, as passed
+  std::string observed;    // the library's result, exact
+  std::string expected;    // orient in Reference precision, rounded to T ("" if orient has no twin)
+  std::string measure;     // what error is: "rotation angle (rad)", "relative error", ...
+  double error = 0;        // in that measure (NaN when observed is not finite)
+  double error_eps = 0;    // error / ε of T
+  ErrorKind kind = ErrorKind::agrees;
+  std::string note;        // e.g. "|q| - 1 = 3.1e-02", "angles differ from orient's by 6.28"
+};
+
+/// The trace of the current thread. enabled is set by the conformance replay only.
+struct Trace {
+  bool enabled = false;
+  std::vector<TraceEntry> entries;
+};
+inline Trace& current_trace() {
+  thread_local Trace t;
+  return t;
+}
+
+namespace trace_detail {
+
+template <class T>
+using R = ReferenceFor<T>;
+
+// ---- exact lifting to the reference type ----
+template <class T>
+R<T> lift(const T& v) {
+  return R<T>(v);
+}
+template <class T>
+Vec3<R<T>> lift(const Vec3<T>& v) {
+  return {lift(v.x), lift(v.y), lift(v.z)};
+}
+template <class T>
+Quat<R<T>> lift(const Quat<T>& q) {
+  return {lift(q.w), lift(q.x), lift(q.y), lift(q.z)};
+}
+template <class T>
+Mat3<R<T>> lift(const Mat3<T>& a) {
+  Mat3<R<T>> m;
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) m.m[r][c] = lift(a.m[r][c]);
+  return m;
+}
+template <class T>
+EulerAngles<R<T>> lift(const EulerAngles<T>& e) {
+  return EulerAngles<R<T>>{{lift(e[0]), lift(e[1]), lift(e[2])}};
+}
+template <class T>
+Transform<R<T>> lift(const Transform<T>& a) {
+  Transform<R<T>> b;
+  b.translation = lift(a.translation);
+  b.rotation = lift(a.rotation);
+  b.scale = lift(a.scale);
+  return b;
+}
+
+// ---- rounding back to T, for display ----
+template <class T>
+T round(const R<T>& v) {
+  return static_cast<T>(v);
+}
+template <class T>
+Vec3<T> round(const Vec3<R<T>>& v) {
+  return {round<T>(v.x), round<T>(v.y), round<T>(v.z)};
+}
+template <class T>
+Quat<T> round(const Quat<R<T>>& q) {
+  return {round<T>(q.w), round<T>(q.x), round<T>(q.y), round<T>(q.z)};
+}
+template <class T>
+Mat3<T> round(const Mat3<R<T>>& a) {
+  Mat3<T> m;
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) m.m[r][c] = round<T>(a.m[r][c]);
+  return m;
+}
+
+template <class T>
+bool finite(const T& v) {
+  return orient::math::isfinite(v);
+}
+template <class T>
+bool finite(const Vec3<T>& v) {
+  return finite(v.x) && finite(v.y) && finite(v.z);
+}
+template <class T>
+bool finite(const Quat<T>& q) {
+  return finite(q.w) && finite(q.x) && finite(q.y) && finite(q.z);
+}
+template <class T>
+bool finite(const Mat3<T>& a) {
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c)
+      if (!finite(a.m[r][c])) return false;
+  return true;
+}
+
+template <class T>
+std::string exact_of(const EulerAngles<T>& e) {
+  return "(" + exact(e[0]) + ", " + exact(e[1]) + ", " + exact(e[2]) + ")";
+}
+template <class T>
+std::string exact_of(const AxisAngle<T>& a) {
+  return "axis " + exact(a.axis) + ", angle " + exact(a.angle);
+}
+template <class T>
+std::string exact_of(const Transform<T>& a) {
+  return "{rotation " + exact(a.rotation) + ", translation " + exact(a.translation) + ", scale " + exact(a.scale) + "}";
+}
+template <class V>
+std::string exact_of(const V& v) {
+  return exact(v);
+}
+
+template <class T>
+double to_double(const R<T>& v) {
+  return static_cast<double>(v);
+}
+
+/// Fill error, error_eps and kind from an error value in a measure where 1e-3 is "wrong".
+template <class T>
+void grade(TraceEntry& e, double err, ErrorKind wrong_kind) {
+  const double eps = static_cast<double>(std::numeric_limits<T>::epsilon());
+  e.error = err;
+  e.error_eps = err / eps;
+  if (!(err == err)) e.kind = ErrorKind::not_finite;
+  else if (err > wrong_threshold) e.kind = wrong_kind;
+  else if (e.error_eps > agrees_ulps) e.kind = ErrorKind::lost_precision;
+  else e.kind = ErrorKind::agrees;
+}
+
+/// A rotation-valued result (the quaternion stands for a rotation): the angle between the two
+/// rotations; a unit-promising function is also graded on |‖q‖ − 1|.
+template <class T>
+void grade_rotation(TraceEntry& e, const Quat<T>& observed, const Quat<R<T>>& expected, bool promises_unit) {
+  e.measure = "rotation angle (rad)";
+  if (!finite(observed)) {
+    grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+    return;
+  }
+  const Quat<R<T>> o = lift(observed);
+  const R<T> n = orient::norm(o);
+  if (n == 0) {
+    e.note = "zero quaternion";
+    grade<T>(e, 1, ErrorKind::garbage);
+    e.kind = ErrorKind::garbage;
+    return;
+  }
+  grade<T>(e, to_double<T>(orient::angle_between(orient::normalized(o), orient::normalized(expected))),
+           ErrorKind::wrong_rotation);
+  if (promises_unit) {
+    const double off = std::fabs(to_double<T>(R<T>(n - 1)));
+    const double off_eps = off / static_cast<double>(std::numeric_limits<T>::epsilon());
+    if (off_eps > agrees_ulps) e.note = "|q| - 1 = " + exact(static_cast<T>(n - 1));
+    if (off > wrong_threshold && e.kind < ErrorKind::garbage) e.kind = ErrorKind::garbage;
+    else if (off_eps > agrees_ulps && e.kind < ErrorKind::lost_precision) e.kind = ErrorKind::lost_precision;
+  }
+}
+
+/// An algebraic quaternion (a product, an inverse): relative 4-vector error.
+template <class T>
+void grade_quaternion(TraceEntry& e, const Quat<T>& observed, const Quat<R<T>>& expected) {
+  e.measure = "relative error |q - q_ref| / |q_ref|";
+  if (!finite(observed)) {
+    grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::garbage);
+    return;
+  }
+  const R<T> scale = orient::norm(expected);
+  const R<T> err = orient::norm(lift(observed) - expected);
+  grade<T>(e, to_double<T>(scale > 0 ? R<T>(err / scale) : err), ErrorKind::garbage);
+}
+
+/// A vector: |v − v_ref| relative to max(|v_ref|, floor) (floor: the size of the inputs).
+template <class T>
+void grade_vector(TraceEntry& e, const Vec3<T>& observed, const Vec3<R<T>>& expected, const R<T>& floor) {
+  e.measure = "relative error |v - v_ref| / max(|v_ref|, |input|)";
+  if (!finite(observed)) {
+    grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+    return;
+  }
+  const R<T> scale = orient::math::max(orient::norm(expected), floor);
+  const R<T> err = orient::norm(lift(observed) - expected);
+  grade<T>(e, to_double<T>(scale > 0 ? R<T>(err / scale) : err), ErrorKind::wrong_rotation);
+}
+
+/// A matrix: the largest entry error (rotation matrices have unit-size entries).
+template <class T>
+void grade_matrix(TraceEntry& e, const Mat3<T>& observed, const Mat3<R<T>>& expected) {
+  e.measure = "max entry error";
+  if (!finite(observed)) {
+    grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+    return;
+  }
+  const Mat3<R<T>> o = lift(observed);
+  R<T> err(0);
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) err = orient::math::max(err, R<T>(orient::math::abs(R<T>(o.m[r][c] - expected.m[r][c]))));
+  grade<T>(e, to_double<T>(err), ErrorKind::wrong_rotation);
+}
+
+template <class T>
+void record(TraceEntry e) {
+  Trace& t = current_trace();
+  // A law evaluates at most a few dozen calls per case (the monotonicity law samples t); keep
+  // the first 256 of a case so that a pathological loop cannot exhaust memory.
+  if (t.entries.size() < 256) t.entries.push_back(std::move(e));
+}
+
+template <class T, class... A>
+std::string inputs_of(const A&... a) {
+  std::string s;
+  ((s += (s.empty() ? "" : "; ") + exact_of(a)), ...);
+  return s;
+}
+
+}  // namespace trace_detail
+
+/// B with every call traced while current_trace().enabled.
+template <class B>
+struct Traced {
+  using scalar = typename B::scalar;
+  using T = scalar;
+  using RT = ReferenceFor<T>;
+  static constexpr std::string_view name = B::name;
+  static std::string version() { return B::version(); }
+  static std::map<std::string, std::string> library_functions()
+    requires HasLibraryFunctions<B>
+  {
+    return B::library_functions();
+  }
+
+  static Quat<T> multiply(const Quat<T>& a, const Quat<T>& b)
+    requires HasMultiply<B>
+  {
+    const Quat<T> r = B::multiply(a, b);
+    if (on()) quaternion("multiply", r, trace_detail::lift(a) * trace_detail::lift(b), a, b);
+    return r;
+  }
+  static Quat<T> conjugate(const Quat<T>& q)
+    requires HasConjugate<B>
+  {
+    const Quat<T> r = B::conjugate(q);
+    if (on()) quaternion("conjugate", r, orient::conjugate(trace_detail::lift(q)), q);
+    return r;
+  }
+  static Quat<T> inverse(const Quat<T>& q)
+    requires HasInverse<B>
+  {
+    const Quat<T> r = B::inverse(q);
+    if (on()) quaternion("inverse", r, orient::inverse(trace_detail::lift(q)), q);
+    return r;
+  }
+  static Quat<T> normalize(const Quat<T>& q)
+    requires HasNormalize<B>
+  {
+    const Quat<T> r = B::normalize(q);
+    if (on()) quaternion("normalize", r, orient::normalized(trace_detail::lift(q)), q);
+    return r;
+  }
+  // The reference of a vector rotation is the seed's q p q⁻¹ (exact for any nonzero q).
+  static Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& p)
+    requires HasRotate<B>
+  {
+    const Vec3<T> r = B::rotate(q, p);
+    if (on())
+      vector("rotate", r, orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)),
+             orient::norm(trace_detail::lift(p)), q, p);
+    return r;
+  }
+  static Vec3<T> rotate_sandwich(const Quat<T>& q, const Vec3<T>& p)
+    requires HasRotateSandwich<B>
+  {
+    const Vec3<T> r = B::rotate_sandwich(q, p);
+    if (on())
+      vector("rotate_sandwich", r, orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)),
+             orient::norm(trace_detail::lift(p)), q, p);
+    return r;
+  }
+  // The matrix of the rotation q stands for (q normalized in Reference precision).
+  static Mat3<T> to_matrix(const Quat<T>& q)
+    requires HasToMatrix<B>
+  {
+    const Mat3<T> r = B::to_matrix(q);
+    if (on()) matrix("to_matrix", r, orient::matrix_from_quat(orient::normalized(trace_detail::lift(q))), q);
+    return r;
+  }
+  // The quaternion of the rotation nearest to m (m is a rounded rotation matrix, not exactly
+  // orthogonal; for an exactly orthogonal m this is m's own quaternion).
+  static Quat<T> from_matrix(const Mat3<T>& m)
+    requires HasFromMatrix<B>
+  {
+    const Quat<T> r = B::from_matrix(m);
+    if (on()) rotation("from_matrix", r, orient::nearest_rotation_quat(trace_detail::lift(m)), true, m);
+    return r;
+  }
+  static Mat3<T> matrix_multiply(const Mat3<T>& a, const Mat3<T>& b)
+    requires HasMatrixMultiply<B>
+  {
+    const Mat3<T> r = B::matrix_multiply(a, b);
+    if (on()) matrix("matrix_multiply", r, trace_detail::lift(a) * trace_detail::lift(b), a, b);
+    return r;
+  }
+  static Vec3<T> matrix_apply(const Mat3<T>& a, const Vec3<T>& v)
+    requires HasMatrixApply<B>
+  {
+    const Vec3<T> r = B::matrix_apply(a, v);
+    if (on())
+      vector("matrix_apply", r, trace_detail::lift(a) * trace_detail::lift(v), orient::norm(trace_detail::lift(v)), a,
+             v);
+    return r;
+  }
+  static Quat<T> from_axis_angle(const Vec3<T>& axis, const T& angle)
+    requires HasFromAxisAngle<B>
+  {
+    const Quat<T> r = B::from_axis_angle(axis, angle);
+    if (on())
+      rotation("from_axis_angle", r,
+               orient::quat_from_axis_angle(orient::normalized(trace_detail::lift(axis)), trace_detail::lift(angle)), true,
+               axis, angle);
+    return r;
+  }
+  static AxisAngle<T> to_axis_angle(const Quat<T>& q)
+    requires HasToAxisAngle<B>
+  {
+    const AxisAngle<T> r = B::to_axis_angle(q);
+    if (on()) {
+      const auto want = orient::axis_angle_from_quat(trace_detail::lift(q));
+      TraceEntry e = entry("to_axis_angle", trace_detail::inputs_of<T>(q), trace_detail::exact_of(r),
+                           "axis " + exact(trace_detail::round<T>(want.axis)) + ", angle " + exact(trace_detail::round<T>(want.angle)));
+      const bool ok = trace_detail::finite(r.axis) && trace_detail::finite(r.angle);
+      // The rotation (axis, angle) stands for, against q's; a non-unit axis is garbage.
+      if (!ok) {
+        e.measure = "rotation angle (rad)";
+        trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+      } else {
+        const Vec3<RT> axis = trace_detail::lift(r.axis);
+        const RT axis_norm = orient::norm(axis);
+        const Quat<RT> got = orient::quat_from_axis_angle(axis_norm > 0 ? Vec3<RT>(axis / axis_norm) : axis,
+                                                          trace_detail::lift(r.angle));
+        e.measure = "rotation angle (rad)";
+        trace_detail::grade<T>(e, trace_detail::to_double<T>(orient::angle_between(got, orient::normalized(trace_detail::lift(q)))),
+                               ErrorKind::wrong_rotation);
+        const double off = std::fabs(trace_detail::to_double<T>(RT(axis_norm - 1)));
+        if (off / static_cast<double>(std::numeric_limits<T>::epsilon()) > agrees_ulps) {
+          e.note = "|axis| - 1 = " + exact(static_cast<T>(axis_norm - 1));
+          if (off > wrong_threshold && e.kind < ErrorKind::garbage) e.kind = ErrorKind::garbage;
+          else if (e.kind < ErrorKind::lost_precision) e.kind = ErrorKind::lost_precision;
+        }
+        // A correct rotation whose angle or axis is not orient's (angle outside [0, π], axis
+        // flipped) is reported as information only; the laws decide whether it matters.
+        const double angle_gap = std::fabs(trace_detail::to_double<T>(RT(trace_detail::lift(r.angle) - want.angle)));
+        if (angle_gap > wrong_threshold && e.kind <= ErrorKind::lost_precision)
+          e.note += std::string(e.note.empty() ? "" : "; ") + "angle differs from orient's by " + std::to_string(angle_gap);
+      }
+      trace_detail::record<T>(std::move(e));
+    }
+    return r;
+  }
+  static Quat<T> from_rotation_vector(const Vec3<T>& v)
+    requires HasFromRotationVector<B>
+  {
+    const Quat<T> r = B::from_rotation_vector(v);
+    if (on()) rotation("from_rotation_vector", r, orient::quat_from_rotation_vector(trace_detail::lift(v)), true, v);
+    return r;
+  }
+  // The rotation vector of the rotation q stands for: compared as vectors, relative to max(|r|, 1)
+  // (its length is the angle, so a length-0 answer is held to absolute error).
+  static Vec3<T> to_rotation_vector(const Quat<T>& q)
+    requires HasToRotationVector<B>
+  {
+    const Vec3<T> r = B::to_rotation_vector(q);
+    if (on())
+      vector("to_rotation_vector", r, orient::rotation_vector_from_quat(orient::normalized(trace_detail::lift(q))), RT(1),
+             q);
+    return r;
+  }
+  static Quat<T> rotation_between(const Vec3<T>& a, const Vec3<T>& b)
+    requires HasRotationBetween<B>
+  {
+    const Quat<T> r = B::rotation_between(a, b);
+    if (on()) {
+      // For antiparallel a, b every half turn about an axis ⊥ a is right: grade by where a goes.
+      const Vec3<RT> la = trace_detail::lift(a), lb = trace_detail::lift(b);
+      const Quat<RT> want = orient::rotation_between(la, lb);
+      TraceEntry e = entry("rotation_between", trace_detail::inputs_of<T>(a, b), exact(r), exact(trace_detail::round<T>(want)));
+      if (!trace_detail::finite(r)) {
+        e.measure = "angle between rotated a and b (rad)";
+        trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+      } else {
+        const Quat<RT> got = trace_detail::lift(r);
+        const RT n = orient::norm(got);
+        e.measure = "angle between rotated a and b (rad)";
+        if (n == 0) {
+          e.note = "zero quaternion";
+          trace_detail::grade<T>(e, 1, ErrorKind::garbage);
+          e.kind = ErrorKind::garbage;
+        } else {
+          const Vec3<RT> moved = orient::rotate_sandwich(got, orient::normalized(la));
+          const Vec3<RT> target = orient::normalized(lb);
+          // atan2(|u × v|, u · v): the angle between the image of a and b, accurate near 0.
+          const RT err = orient::math::atan2(orient::norm(orient::cross(moved, target)), orient::dot(moved, target));
+          trace_detail::grade<T>(e, trace_detail::to_double<T>(err), ErrorKind::wrong_rotation);
+          const double off = std::fabs(trace_detail::to_double<T>(RT(n - 1)));
+          if (off / static_cast<double>(std::numeric_limits<T>::epsilon()) > agrees_ulps) {
+            e.note = "|q| - 1 = " + exact(static_cast<T>(n - 1));
+            if (off > wrong_threshold && e.kind < ErrorKind::garbage) e.kind = ErrorKind::garbage;
+            else if (e.kind < ErrorKind::lost_precision) e.kind = ErrorKind::lost_precision;
+          }
+        }
+      }
+      trace_detail::record<T>(std::move(e));
+    }
+    return r;
+  }
+  static Mat3<T> nearest_rotation(const Mat3<T>& m)
+    requires HasNearestRotation<B>
+  {
+    const Mat3<T> r = B::nearest_rotation(m);
+    if (on()) matrix("nearest_rotation", r, orient::nearest_rotation(trace_detail::lift(m)), m);
+    return r;
+  }
+  static Mat3<T> orthonormalize(const Mat3<T>& m)
+    requires HasOrthonormalize<B>
+  {
+    const Mat3<T> r = B::orthonormalize(m);
+    if (on()) matrix("orthonormalize", r, orient::orthonormalized(trace_detail::lift(m)), m);
+    return r;
+  }
+  static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p)
+    requires HasTransforms<B>
+  {
+    const Vec3<T> r = B::transform_apply(a, p);
+    if (on()) {
+      const Transform<RT> la = trace_detail::lift(a);
+      vector("transform_apply", r, orient::apply(la, trace_detail::lift(p)),
+             RT(orient::math::abs(la.scale) * orient::norm(trace_detail::lift(p)) + orient::norm(la.translation)), a, p);
+    }
+    return r;
+  }
+  static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b)
+    requires HasTransforms<B>
+  {
+    const Transform<T> r = B::transform_compose(a, b);
+    if (on()) transform("transform_compose", r, orient::compose(trace_detail::lift(a), trace_detail::lift(b)), a, b);
+    return r;
+  }
+  static Transform<T> transform_inverse(const Transform<T>& a)
+    requires HasTransforms<B>
+  {
+    const Transform<T> r = B::transform_inverse(a);
+    if (on()) transform("transform_inverse", r, orient::inverse(trace_detail::lift(a)), a);
+    return r;
+  }
+
+  static std::vector<EulerConvention<T>> euler_conventions()
+    requires HasEuler<B>
+  {
+    std::vector<EulerConvention<T>> cs = B::euler_conventions();
+    for (EulerConvention<T>& c : cs) {
+      const EulerSequence s = c.sequence;
+      const std::string label = "[" + std::string(orient::name(s)) + "]";
+      if (c.to_quat) {
+        auto f = c.to_quat;
+        const std::string fns = c.functions;
+        c.to_quat = [f, s, label, fns](const EulerAngles<T>& a) {
+          const Quat<T> r = f(a);
+          if (on()) {
+            const std::size_t before = current_trace().entries.size();
+            rotation("euler.to_quat" + label, r, orient::quat_from_euler(s, trace_detail::lift(a)), true, a);
+            if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
+          }
+          return r;
+        };
+      }
+      if (c.from_quat) {
+        auto f = c.from_quat;
+        const bool canonical = c.canonical_ranges;
+        const std::string fns = c.functions;
+        c.from_quat = [f, s, label, canonical, fns](const Quat<T>& q) {
+          const EulerAngles<T> r = f(q);
+          if (on()) {
+            const std::size_t before = current_trace().entries.size();
+            euler_angles("euler.from_quat" + label, r, s, q, canonical);
+            if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
+          }
+          return r;
+        };
+      }
+    }
+    return cs;
+  }
+
+  static std::vector<Interpolator<T>> interpolators()
+    requires HasInterpolators<B>
+  {
+    std::vector<Interpolator<T>> ms = B::interpolators();
+    for (Interpolator<T>& m : ms) {
+      auto f = m.fn;
+      auto exact_fn = m.exact;
+      const InterpolatorTraits tr = m.traits;
+      const std::string label = "interpolate[" + m.name + "]";
+      const std::string fns = m.functions;
+      m.fn = [f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
+        const Quat<T> r = f(p, q, t);
+        if (on()) {
+          const std::size_t before = current_trace().entries.size();
+          const Quat<RT> lp = trace_detail::lift(p), lq = trace_detail::lift(q);
+          const RT lt = trace_detail::lift(t);
+          if (tr.exact_slerp) {
+            // Exact slerp of the rotations p and q stand for, along the path the method promises.
+            const Quat<RT> want = orient::slerp(orient::normalized(lp), orient::normalized(lq), lt,
+                                                tr.shortest_path ? orient::Path::shortest : orient::Path::as_given);
+            rotation(label, r, want, tr.normalizes, p, q, t);
+          } else if (exact_fn) {
+            // The method's own formula in Reference precision: its rounding error alone.
+            rotation(label, r, exact_fn(lp, lq, lt), false, p, q, t);
+          } else {
+            TraceEntry e = entry(label, trace_detail::inputs_of<T>(p, q, t), exact(r), "");
+            e.measure = "none (orient has no twin of this method)";
+            e.note = "not checked against a reference";
+            trace_detail::record<T>(std::move(e));
+          }
+          if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
+        }
+        return r;
+      };
+    }
+    return ms;
+  }
+
+ private:
+  static bool on() { return current_trace().enabled; }
+
+  static TraceEntry entry(std::string capability, std::string inputs, std::string observed, std::string expected) {
+    TraceEntry e;
+    e.capability = std::move(capability);
+    e.inputs = std::move(inputs);
+    e.observed = std::move(observed);
+    e.expected = std::move(expected);
+    return e;
+  }
+  template <class... A>
+  static void quaternion(const std::string& cap, const Quat<T>& r, const Quat<RT>& want, const A&... in) {
+    TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
+    trace_detail::grade_quaternion<T>(e, r, want);
+    trace_detail::record<T>(std::move(e));
+  }
+  template <class... A>
+  static void rotation(const std::string& cap, const Quat<T>& r, const Quat<RT>& want, bool promises_unit,
+                       const A&... in) {
+    TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
+    trace_detail::grade_rotation<T>(e, r, want, promises_unit);
+    trace_detail::record<T>(std::move(e));
+  }
+  template <class... A>
+  static void vector(const std::string& cap, const Vec3<T>& r, const Vec3<RT>& want, const RT& floor, const A&... in) {
+    TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
+    trace_detail::grade_vector<T>(e, r, want, floor);
+    trace_detail::record<T>(std::move(e));
+  }
+  template <class... A>
+  static void matrix(const std::string& cap, const Mat3<T>& r, const Mat3<RT>& want, const A&... in) {
+    TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
+    trace_detail::grade_matrix<T>(e, r, want);
+    trace_detail::record<T>(std::move(e));
+  }
+  template <class... A>
+  static void transform(const std::string& cap, const Transform<T>& r, const Transform<RT>& want, const A&... in) {
+    Transform<T> shown;
+    shown.rotation = trace_detail::round<T>(want.rotation);
+    shown.translation = trace_detail::round<T>(want.translation);
+    shown.scale = trace_detail::round<T>(want.scale);
+    TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), trace_detail::exact_of(r), trace_detail::exact_of(shown));
+    // Graded on the rotation (angle) and on the translation and scale (relative to the size of
+    // the transform), the worst of the three.
+    TraceEntry rot = e, tra = e, sca = e;
+    trace_detail::grade_rotation<T>(rot, r.rotation, want.rotation, true);
+    trace_detail::grade_vector<T>(tra, r.translation, want.translation,
+                                  RT(orient::norm(want.translation) + orient::math::abs(want.scale)));
+    const RT ds = orient::math::abs(RT(trace_detail::lift(r.scale) - want.scale));
+    trace_detail::grade<T>(sca, trace_detail::finite(r.scale) ? trace_detail::to_double<T>(RT(ds / orient::math::abs(want.scale)))
+                                                              : std::numeric_limits<double>::quiet_NaN(),
+                           ErrorKind::garbage);
+    sca.measure = "relative scale error";
+    const TraceEntry* worst = &rot;
+    if (tra.kind > worst->kind || (tra.kind == worst->kind && tra.error > worst->error)) worst = &tra;
+    if (sca.kind > worst->kind || (sca.kind == worst->kind && sca.error > worst->error)) worst = &sca;
+    e.measure = worst->measure;
+    e.error = worst->error;
+    e.error_eps = worst->error_eps;
+    e.kind = worst->kind;
+    e.note = worst->note;
+    trace_detail::record<T>(std::move(e));
+  }
+  // Euler angles are graded on the rotation they stand for (in orient's meaning of the
+  // sequence) against q; angles that give the right rotation but differ from orient's
+  // canonical decomposition are a different branch, which matters only when the library claims
+  // orient's ranges.
+  static void euler_angles(const std::string& cap, const EulerAngles<T>& r, const EulerSequence& s, const Quat<T>& q,
+                           bool canonical) {
+    const Quat<RT> lq = orient::normalized(trace_detail::lift(q));
+    const orient::EulerDecomposition<RT> want = orient::euler_from_quat(s, lq);
+    const EulerAngles<T> shown{{trace_detail::round<T>(want.angles[0]), trace_detail::round<T>(want.angles[1]),
+                                trace_detail::round<T>(want.angles[2])}};
+    TraceEntry e = entry(cap, trace_detail::inputs_of<T>(q), trace_detail::exact_of(r), trace_detail::exact_of(shown));
+    e.measure = "rotation angle of the angles' rotation vs q (rad)";
+    if (!(trace_detail::finite(r[0]) && trace_detail::finite(r[1]) && trace_detail::finite(r[2]))) {
+      trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+    } else {
+      const Quat<RT> got = orient::quat_from_euler(s, trace_detail::lift(r));
+      trace_detail::grade<T>(e, trace_detail::to_double<T>(orient::angle_between(got, lq)), ErrorKind::wrong_rotation);
+      if (!want.gimbal_lock) {
+        double gap = 0;
+        for (std::size_t i = 0; i < 3; ++i)
+          gap = std::max(gap, std::fabs(trace_detail::to_double<T>(RT(trace_detail::lift(r[i]) - want.angles[i]))));
+        if (gap > wrong_threshold) {
+          e.note = "angles differ from orient's canonical decomposition by up to " + std::to_string(gap) + " rad";
+          if (canonical && e.kind < ErrorKind::wrong_branch) e.kind = ErrorKind::wrong_branch;
+        }
+      } else {
+        e.note = "orient reports gimbal lock here (the split between the outer angles is arbitrary)";
+      }
+    }
+    trace_detail::record<T>(std::move(e));
+  }
+};
+
+}  // namespace orientcheck
