@@ -1,0 +1,280 @@
+// properties/backends/tf2.hpp — ROS tf2 0.7.6 LinearMath (libtf2-dev, /usr/include/tf2) as a backend.
+//
+// tf2/LinearMath is ROS's fork of Bullet's LinearMath (2.x era), in namespace tf2, in double only:
+// Scalar.h:159 `typedef double tf2Scalar;` (no precision switch). Every function the adapter calls
+// is inline in the headers (checked: the adapter test and the catalogue objects have no undefined
+// tf2:: symbol), so libtf2.so is not linked. Evidence for every convention is the header cited
+// (paths relative to /usr/include/tf2/LinearMath, Debian 0.7.6-1+b2) and, for the Euler functions,
+// the numerical identification described at euler_conventions().
+//
+// Conventions of tf2, and how they are mapped:
+//  * Quaternion argument order: Quaternion.h:38 `Quaternion(const tf2Scalar& x, const tf2Scalar& y,
+//    const tf2Scalar& z, const tf2Scalar& w)`, real part LAST; storage m_floats = x, y, z, w
+//    (QuadWord.h:79 `w() const { return m_floats[3]; }`). The adapter uses only that constructor and
+//    the accessors x(), y(), z(), w().
+//  * Product: Quaternion.h:364-370 operator*(q1, q2): x = q1.w q2.x + q1.x q2.w + q1.y q2.z − q1.z
+//    q2.y, ..., w = q1.w q2.w − q1·q2: Hamilton (ij = k), `a * b` applies b first, as orient.
+//  * Inverse: Quaternion.h:259-262 inverse() = (−x, −y, −z, w), the CONJUGATE, documented "Return
+//    the inverse of this quaternion" — the inverse of a unit quaternion only. Mapped as `inverse`
+//    (so the laws for non-unit q show it); tf2 has no function named conjugate, which is not mapped.
+//  * Vector rotation: quatRotate(rotation, v) (Quaternion.h:437-443) = (rotation * v) *
+//    rotation.inverse(): a sandwich with tf2's own products, tf2's only quaternion rotation of a
+//    vector. Mapped as `rotate`; no independent second path, so `rotate_sandwich` is not mapped.
+//  * Matrices: Matrix3x3 stores rows (Matrix3x3.h:35 "each vector is a row of the matrix"), the
+//    nine-scalar constructor is "row major formatting" (Matrix3x3.h:53). setRotation(q)
+//    (Matrix3x3.h:148-160): row 0 = (1 − 2(y² + z²), 2(xy − wz), 2(xz + wy)), the active rotation of
+//    column vectors, divided by |q|². operator*(m, v) (Matrix3x3.h:602) dots the rows with v. So
+//    orient's m(r, c) = tf2 m_el[r][c].
+//  * Axis-angle: Quaternion(axis, angle) → setRotation (Quaternion.h:63-70) = (cos(θ/2),
+//    sin(θ/2)·axis/|axis|); getAngle() = 2 acos(w) ∈ [0, 2π] (Quaternion.h:230); getAxis() = v /
+//    sqrt(1 − w²), (1, 0, 0) when 1 − w² < 10 ε (Quaternion.h:249-256). getAngle + getAxis are the
+//    consistent pair (getAngleShortestPath would need the axis flipped for w < 0).
+//  * Angles are radians (Quaternion.h:43 "(Radians)").
+// Not mapped: rotation vectors (no exp/log), nearest rotation and orthonormalization (tf2's
+// Matrix3x3 has neither; diagonalize is for symmetric matrices), transforms (tf2::Transform has no
+// scale), angle/angleShortestPath (no capability of the contract), the ROS_DEPRECATED aliases
+// (Quaternion(yaw, pitch, roll) = setEuler, Quaternion::setEulerZYX = setRPY with the arguments
+// reversed, Matrix3x3::setEulerZYX = setEulerYPR, Matrix3x3::getEulerZYX = getEulerYPR: the same
+// code as mapped conventions), and tf2::getEulerYPR(q, ...) / tf2::getYaw of <tf2/utils.h>, which
+// cannot be compiled as C++20: its include chain (tf2_geometry_msgs, geometry_msgs, std_msgs) uses
+// std::allocator<void>::rebind, removed in C++20.
+#pragma once
+
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/LinearMath/Vector3.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "orientcheck/backend.hpp"
+
+#ifndef ORIENTCHECK_TF2_VERSION
+#error "ORIENTCHECK_TF2_VERSION is defined by backends/tf2.cmake from tf2's package.xml (tf2 has no version macro)"
+#endif
+
+namespace orientcheck::backends {
+
+namespace tf2_detail {
+
+/// orient (w, x, y, z) → tf2::Quaternion(x, y, z, w) (Quaternion.h:38).
+inline tf2::Quaternion to_tf2(const Quat<double>& q) { return tf2::Quaternion(q.x, q.y, q.z, q.w); }
+/// tf2 → orient, through the accessors (QuadWord.h:73-79).
+inline Quat<double> from_tf2(const tf2::Quaternion& q) { return Quat<double>{q.w(), q.x(), q.y(), q.z()}; }
+inline tf2::Vector3 to_tf2(const Vec3<double>& v) { return tf2::Vector3(v.x, v.y, v.z); }
+inline Vec3<double> from_tf2(const tf2::Vector3& v) { return Vec3<double>{v.x(), v.y(), v.z()}; }
+/// orient's row-major m(r, c) → Matrix3x3's "row major formatting" constructor (Matrix3x3.h:53-61).
+inline tf2::Matrix3x3 to_tf2(const Mat3<double>& a) {
+  const auto& m = a.m;
+  return tf2::Matrix3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
+}
+/// getRow(r) is row r (Matrix3x3.h:91).
+inline Mat3<double> from_tf2(const tf2::Matrix3x3& b) {
+  Mat3<double> a;
+  for (int r = 0; r < 3; ++r) {
+    const tf2::Vector3& row = b.getRow(r);
+    const auto i = static_cast<std::size_t>(r);
+    a.m[i][0] = row.x();
+    a.m[i][1] = row.y();
+    a.m[i][2] = row.z();
+  }
+  return a;
+}
+/// A rotation matrix's quaternion by Matrix3x3::getRotation (Matrix3x3.h:245-277).
+inline Quat<double> quat_of(const tf2::Matrix3x3& m) {
+  tf2::Quaternion q;
+  m.getRotation(q);
+  return from_tf2(q);
+}
+
+inline EulerConvention<double> convention(EulerSequence s, std::string functions,
+                                          std::function<Quat<double>(const EulerAngles<double>&)> to_quat,
+                                          std::function<EulerAngles<double>(const Quat<double>&)> from_quat,
+                                          bool canonical_ranges) {
+  EulerConvention<double> c;
+  c.sequence = s;
+  c.functions = std::move(functions);
+  c.to_quat = std::move(to_quat);
+  c.from_quat = std::move(from_quat);
+  c.canonical_ranges = canonical_ranges;
+  c.reports_gimbal_lock = false;  // no tf2 Euler getter reports lock
+  return c;
+}
+
+}  // namespace tf2_detail
+
+template <class T>
+struct Tf2Backend {
+  static_assert(std::is_same_v<T, tf2Scalar>, "tf2 computes in tf2Scalar = double only (Scalar.h:159)");
+  using scalar = T;
+  static constexpr std::string_view name = "tf2";
+  /// tf2 has no version macro or function: the version of the installed package's package.xml
+  /// (/usr/share/tf2/package.xml), passed in by backends/tf2.cmake.
+  static std::string version() { return ORIENTCHECK_TF2_VERSION; }
+
+  // Quaternion.h:364 operator*(q1, q2): Hamilton (see the header comment).
+  static Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) {
+    return tf2_detail::from_tf2(tf2_detail::to_tf2(a) * tf2_detail::to_tf2(b));
+  }
+  // Quaternion.h:259 inverse(): (−x, −y, −z, w), the conjugate (the inverse of unit q only).
+  static Quat<T> inverse(const Quat<T>& q) { return tf2_detail::from_tf2(tf2_detail::to_tf2(q).inverse()); }
+  // Quaternion.h:206 normalized(): *this / length() (tf2Assert is compiled out: no zero guard).
+  static Quat<T> normalize(const Quat<T>& q) { return tf2_detail::from_tf2(tf2_detail::to_tf2(q).normalized()); }
+  // Quaternion.h:437 quatRotate(rotation, v) = (rotation * v) * rotation.inverse().
+  static Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& p) {
+    return tf2_detail::from_tf2(tf2::quatRotate(tf2_detail::to_tf2(q), tf2_detail::to_tf2(p)));
+  }
+  // Matrix3x3.h:45 Matrix3x3(q) → setRotation (Matrix3x3.h:148); Matrix3x3.h:245 getRotation.
+  static Mat3<T> to_matrix(const Quat<T>& q) { return tf2_detail::from_tf2(tf2::Matrix3x3(tf2_detail::to_tf2(q))); }
+  static Quat<T> from_matrix(const Mat3<T>& m) { return tf2_detail::quat_of(tf2_detail::to_tf2(m)); }
+  // Matrix3x3.h:615 operator*(m1, m2), Matrix3x3.h:602 operator*(m, v).
+  static Mat3<T> matrix_multiply(const Mat3<T>& a, const Mat3<T>& b) {
+    return tf2_detail::from_tf2(tf2_detail::to_tf2(a) * tf2_detail::to_tf2(b));
+  }
+  static Vec3<T> matrix_apply(const Mat3<T>& a, const Vec3<T>& v) {
+    return tf2_detail::from_tf2(tf2_detail::to_tf2(a) * tf2_detail::to_tf2(v));
+  }
+  // Quaternion.h:44 Quaternion(axis, angle) → setRotation (Quaternion.h:63).
+  static Quat<T> from_axis_angle(const Vec3<T>& axis, const T& angle) {
+    return tf2_detail::from_tf2(tf2::Quaternion(tf2_detail::to_tf2(axis), angle));
+  }
+  // Quaternion.h:230 getAngle() = 2 acos(w) ∈ [0, 2π], Quaternion.h:249 getAxis().
+  static AxisAngle<T> to_axis_angle(const Quat<T>& q) {
+    const tf2::Quaternion t = tf2_detail::to_tf2(q);
+    return AxisAngle<T>{tf2_detail::from_tf2(t.getAxis()), t.getAngle()};
+  }
+  // Quaternion.h:445 shortestArcQuat(v0, v1) requires normalized inputs ("make sure v0,v1 are
+  // normalized"); tf2's own shortestArcQuatNormalize2(v0&, v1&) (Quaternion.h:464) normalizes its
+  // (copied) arguments with Vector3::normalize() first, so the adapter calls that one.
+  static Quat<T> rotation_between(const Vec3<T>& a, const Vec3<T>& b) {
+    tf2::Vector3 v0 = tf2_detail::to_tf2(a), v1 = tf2_detail::to_tf2(b);
+    return tf2_detail::from_tf2(tf2::shortestArcQuatNormalize2(v0, v1));
+  }
+
+  static std::vector<EulerConvention<T>> euler_conventions();
+  static std::vector<Interpolator<T>> interpolators();
+
+  /// The tf2 function behind each capability (Euler conventions and interpolators carry their own).
+  static std::map<std::string, std::string> library_functions() {
+    return {{"multiply", "tf2::operator*(const Quaternion&, const Quaternion&)"},
+            {"inverse", "tf2::Quaternion::inverse() (returns the conjugate)"},
+            {"normalize", "tf2::Quaternion::normalized()"},
+            {"rotate", "tf2::quatRotate(Quaternion, Vector3)"},
+            {"to_matrix", "tf2::Matrix3x3(const Quaternion&) (setRotation)"},
+            {"from_matrix", "tf2::Matrix3x3::getRotation(Quaternion&)"},
+            {"matrix_multiply", "tf2::operator*(const Matrix3x3&, const Matrix3x3&)"},
+            {"matrix_apply", "tf2::operator*(const Matrix3x3&, const Vector3&)"},
+            {"from_axis_angle", "tf2::Quaternion(const Vector3& axis, const tf2Scalar& angle)"},
+            {"to_axis_angle", "tf2::Quaternion::getAngle(), tf2::Quaternion::getAxis()"},
+            {"rotation_between",
+             "tf2::shortestArcQuatNormalize2(Vector3&, Vector3&) (normalizes, then shortestArcQuat)"}};
+  }
+};
+
+// Euler conventions. Each mapping was established numerically (throwaway program, 50 random angle
+// triples in (−1.4, 1.4)³ against all 24 orient sequences × 6 angle permutations, rotation agreement
+// to 1e-12; the only matches are the one listed and its equivalent in the other frame with the
+// angles reversed), and each getter was checked to invert its setter (20000 uniform rotations:
+// to_quat(from_quat(q)) = q to 2.2e-14 rad, from_quat(to_quat(a)) = a to 2.2e-15 away from lock):
+//  * Quaternion::setEuler(yaw, pitch, roll) (Quaternion.h:75-90, "yaw around Y, pitch around X, roll
+//    around Z"): R = Ry(yaw)·Rx(pitch)·Rz(roll), orient's INTRINSIC y-x-z with (yaw, pitch, roll).
+//    tf2 has no getter for it (from_quat empty).
+//  * Quaternion::setRPY(roll, pitch, yaw) (Quaternion.h:95, "fixed axis RPY") with
+//    Matrix3x3(q).getRPY(roll, pitch, yaw) (Matrix3x3.h:366, = getEulerYPR(yaw, pitch, roll)):
+//    R = Rz(yaw)·Ry(pitch)·Rx(roll), orient's EXTRINSIC x-y-z with (roll, pitch, yaw) — the ROS idiom
+//    (tf2::Quaternion itself has no getter).
+//  * Matrix3x3::setEulerYPR(yaw, pitch, roll) (Matrix3x3.h:182, "applied in ZYX order") and
+//    getEulerYPR(yaw, pitch, roll) (Matrix3x3.h:294-359; its comment says "around YXZ", the code is
+//    ZYX): INTRINSIC z-y-x with (yaw, pitch, roll). pitch = −asin(m20) ∈ [−π/2, π/2], atan2 outer
+//    angles (canonical). At |m20| >= 1 (exactly) the getter sets yaw = 0 and roll = atan2(m21, m22)
+//    — two entries that are 0 at lock — instead of the sum angle (Matrix3x3.h:309-330): the laws
+//    show the cost; the adapter passes the result on unchanged.
+//  * Matrix3x3::setRPY(roll, pitch, yaw) (Matrix3x3.h:205) with getRPY(roll, pitch, yaw,
+//    solution_number = 2): the same extrinsic x-y-z, the second solution (pitch π − pitch₁ ∈ [π/2,
+//    3π/2], outer angles shifted by π): canonical_ranges = false.
+template <class T>
+std::vector<EulerConvention<T>> Tf2Backend<T>::euler_conventions() {
+  namespace td = tf2_detail;
+  using orient::Axis;
+  constexpr Axis X = Axis::x, Y = Axis::y, Z = Axis::z;
+  std::vector<EulerConvention<T>> out;
+  out.push_back(td::convention(
+      EulerSequence::intrinsic(Y, X, Z), "tf2::Quaternion::setEuler(yaw, pitch, roll)",
+      [](const EulerAngles<T>& a) {
+        tf2::Quaternion q;
+        q.setEuler(a[0], a[1], a[2]);
+        return td::from_tf2(q);
+      },
+      {}, true));
+  out.push_back(td::convention(
+      EulerSequence::extrinsic(X, Y, Z),
+      "tf2::Quaternion::setRPY(roll, pitch, yaw), tf2::Matrix3x3(q).getRPY(roll, pitch, yaw)",
+      [](const EulerAngles<T>& a) {
+        tf2::Quaternion q;
+        q.setRPY(a[0], a[1], a[2]);
+        return td::from_tf2(q);
+      },
+      [](const Quat<T>& q) {
+        T roll(0), pitch(0), yaw(0);
+        tf2::Matrix3x3(td::to_tf2(q)).getRPY(roll, pitch, yaw);
+        return EulerAngles<T>{{roll, pitch, yaw}};
+      },
+      true));
+  out.push_back(td::convention(
+      EulerSequence::intrinsic(Z, Y, X),
+      "tf2::Matrix3x3::setEulerYPR(yaw, pitch, roll) + getRotation, tf2::Matrix3x3(q).getEulerYPR(yaw, pitch, roll)",
+      [](const EulerAngles<T>& a) {
+        tf2::Matrix3x3 m;
+        m.setEulerYPR(a[0], a[1], a[2]);
+        return td::quat_of(m);
+      },
+      [](const Quat<T>& q) {
+        T yaw(0), pitch(0), roll(0);
+        tf2::Matrix3x3(td::to_tf2(q)).getEulerYPR(yaw, pitch, roll);
+        return EulerAngles<T>{{yaw, pitch, roll}};
+      },
+      true));
+  out.push_back(td::convention(
+      EulerSequence::extrinsic(X, Y, Z),
+      "tf2::Matrix3x3::setRPY(roll, pitch, yaw) + getRotation, tf2::Matrix3x3(q).getRPY(roll, pitch, yaw, "
+      "solution_number = 2)",
+      [](const EulerAngles<T>& a) {
+        tf2::Matrix3x3 m;
+        m.setRPY(a[0], a[1], a[2]);
+        return td::quat_of(m);
+      },
+      [](const Quat<T>& q) {
+        T roll(0), pitch(0), yaw(0);
+        tf2::Matrix3x3(td::to_tf2(q)).getRPY(roll, pitch, yaw, 2);
+        return EulerAngles<T>{{roll, pitch, yaw}};
+      },
+      false));
+  return out;
+}
+
+// Interpolator: Quaternion::slerp(q, t) (Quaternion.h:316-340; the free tf2::slerp(q1, q2, t),
+// Quaternion.h:431, calls it), documented "If t = 0 the result is this, if t=1 the result is q ...
+// constant velocity". θ = angleShortestPath(q)/2 = acos(|p·q| / (|p||q|)) (Quaternion.h:220-228);
+// for p·q < 0 it blends with −q (shortest_path = true); weights sin((1 − t)θ)/sin θ and
+// sin(tθ)/sin θ: exact slerp for unit inputs. When θ == 0 exactly (p·q rounds to ±1) it returns p
+// for every t (Quaternion.h:336-339): the laws are left to show what that costs at t = 1.
+template <class T>
+std::vector<Interpolator<T>> Tf2Backend<T>::interpolators() {
+  namespace td = tf2_detail;
+  Interpolator<T> m;
+  m.name = "slerp";
+  m.functions = "tf2::Quaternion::slerp(q, t) (= tf2::slerp(q1, q2, t))";
+  m.traits = InterpolatorTraits{};
+  m.traits.exact_slerp = true;  // claims slerp; no Reference-precision twin (allowance: rounding only)
+  m.fn = [](const Quat<T>& p, const Quat<T>& q, const T& t) {
+    return td::from_tf2(td::to_tf2(p).slerp(td::to_tf2(q), t));
+  };
+  return {m};
+}
+
+}  // namespace orientcheck::backends
