@@ -26,6 +26,9 @@
 //   rotation_between(Vec3 v1, Vec3 v2) -> Quat
 //   nearest_rotation(Mat3) -> Mat3, orthonormalize(Mat3) -> Mat3
 //   transform_apply / transform_compose / transform_inverse on orient::Transform<T>
+//   interpolate_matrices(Mat3 a, Mat3 b, T t) -> Mat3   matrix interpolation by way of axis–angle (slide 15)
+//   lerp_matrices(Mat3 a, Mat3 b, T t) -> Mat3          elementwise matrix lerp (slide 13)
+//   align_keyframe_signs(std::vector<Quat>&) -> size_t  flip keys to the hemisphere of their predecessor
 //   euler_conventions() -> std::vector<EulerConvention<T>>   the sequences the library has
 //   interpolators() -> std::vector<Interpolator<T>>          the library's interpolation methods
 //   checks_bad_input = true                     the backend implements orient's documented
@@ -128,6 +131,9 @@ template <class B> concept HasNearestRotation = requires(Mat3<typename B::scalar
 template <class B> concept HasOrthonormalize = requires(Mat3<typename B::scalar> m) { B::orthonormalize(m); };
 template <class B> concept HasTransforms = requires(Transform<typename B::scalar> a, Vec3<typename B::scalar> p) {
   B::transform_apply(a, p); B::transform_compose(a, a); B::transform_inverse(a); };
+template <class B> concept HasMatrixInterpolation = requires(Mat3<typename B::scalar> m, typename B::scalar t) { B::interpolate_matrices(m, m, t); };
+template <class B> concept HasMatrixLerp = requires(Mat3<typename B::scalar> m, typename B::scalar t) { B::lerp_matrices(m, m, t); };
+template <class B> concept HasKeyframeAlignment = requires(std::vector<Quat<typename B::scalar>>& v) { B::align_keyframe_signs(v); };
 template <class B> concept HasEuler = requires { B::euler_conventions(); };
 template <class B> concept HasInterpolators = requires { B::interpolators(); };
 template <class B> concept HasLibraryFunctions = requires { { B::library_functions() } -> std::convertible_to<std::map<std::string, std::string>>; };

@@ -32,6 +32,7 @@
 #include <orient/two_vectors.hpp>
 
 #include "backend.hpp"
+#include "reference.hpp"
 #include "scalars.hpp"
 #include "show.hpp"
 
@@ -97,59 +98,8 @@ namespace trace_detail {
 template <class T>
 using R = ReferenceFor<T>;
 
-// ---- exact lifting to the reference type ----
-template <class T>
-R<T> lift(const T& v) {
-  return R<T>(v);
-}
-template <class T>
-Vec3<R<T>> lift(const Vec3<T>& v) {
-  return {lift(v.x), lift(v.y), lift(v.z)};
-}
-template <class T>
-Quat<R<T>> lift(const Quat<T>& q) {
-  return {lift(q.w), lift(q.x), lift(q.y), lift(q.z)};
-}
-template <class T>
-Mat3<R<T>> lift(const Mat3<T>& a) {
-  Mat3<R<T>> m;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 3; ++c) m.m[r][c] = lift(a.m[r][c]);
-  return m;
-}
-template <class T>
-EulerAngles<R<T>> lift(const EulerAngles<T>& e) {
-  return EulerAngles<R<T>>{{lift(e[0]), lift(e[1]), lift(e[2])}};
-}
-template <class T>
-Transform<R<T>> lift(const Transform<T>& a) {
-  Transform<R<T>> b;
-  b.translation = lift(a.translation);
-  b.rotation = lift(a.rotation);
-  b.scale = lift(a.scale);
-  return b;
-}
-
-// ---- rounding back to T, for display ----
-template <class T>
-T round(const R<T>& v) {
-  return static_cast<T>(v);
-}
-template <class T>
-Vec3<T> round(const Vec3<R<T>>& v) {
-  return {round<T>(v.x), round<T>(v.y), round<T>(v.z)};
-}
-template <class T>
-Quat<T> round(const Quat<R<T>>& q) {
-  return {round<T>(q.w), round<T>(q.x), round<T>(q.y), round<T>(q.z)};
-}
-template <class T>
-Mat3<T> round(const Mat3<R<T>>& a) {
-  Mat3<T> m;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 3; ++c) m.m[r][c] = round<T>(a.m[r][c]);
-  return m;
-}
+using reference::lift;
+using reference::round;
 
 template <class T>
 bool finite(const T& v) {
@@ -205,6 +155,32 @@ void grade(TraceEntry& e, double err, ErrorKind wrong_kind) {
   else e.kind = ErrorKind::agrees;
 }
 
+/// A second defect of the same result (a non-unit norm, an angle outside its range): raise the
+/// kind to at least `kind` and, when it is now the worst thing about the result, report it as
+/// the entry's error (the first measure is kept in the note).
+template <class T>
+void escalate(TraceEntry& e, ErrorKind kind, const std::string& measure, double value, const std::string& what) {
+  e.note += (e.note.empty() ? "" : "; ") + what;
+  if (kind <= e.kind) return;
+  if (e.kind == ErrorKind::agrees || e.kind == ErrorKind::lost_precision) {
+    e.note += "; " + e.measure + " = " + std::to_string(e.error);
+    e.measure = measure;
+    e.error = value;
+    e.error_eps = value / static_cast<double>(std::numeric_limits<T>::epsilon());
+  }
+  e.kind = kind;
+}
+
+/// The kind of a size-like defect (|q| − 1, a relative error): agrees up to 4 ε, lost precision
+/// up to 1e-3, then `wrong`.
+template <class T>
+ErrorKind kind_of(double value, ErrorKind wrong) {
+  if (!(value == value)) return ErrorKind::not_finite;
+  if (value > wrong_threshold) return wrong;
+  if (value / static_cast<double>(std::numeric_limits<T>::epsilon()) > agrees_ulps) return ErrorKind::lost_precision;
+  return ErrorKind::agrees;
+}
+
 /// A rotation-valued result (the quaternion stands for a rotation): the angle between the two
 /// rotations; a unit-promising function is also graded on |‖q‖ − 1|.
 template <class T>
@@ -226,10 +202,8 @@ void grade_rotation(TraceEntry& e, const Quat<T>& observed, const Quat<R<T>>& ex
            ErrorKind::wrong_rotation);
   if (promises_unit) {
     const double off = std::fabs(to_double<T>(R<T>(n - 1)));
-    const double off_eps = off / static_cast<double>(std::numeric_limits<T>::epsilon());
-    if (off_eps > agrees_ulps) e.note = "|q| - 1 = " + exact(static_cast<T>(n - 1));
-    if (off > wrong_threshold && e.kind < ErrorKind::garbage) e.kind = ErrorKind::garbage;
-    else if (off_eps > agrees_ulps && e.kind < ErrorKind::lost_precision) e.kind = ErrorKind::lost_precision;
+    const ErrorKind k = kind_of<T>(off, ErrorKind::garbage);
+    if (k != ErrorKind::agrees) escalate<T>(e, k, "| |q| - 1 |", off, "|q| - 1 = " + exact(static_cast<T>(n - 1)));
   }
 }
 
@@ -389,10 +363,12 @@ struct Traced {
     requires HasFromAxisAngle<B>
   {
     const Quat<T> r = B::from_axis_angle(axis, angle);
-    if (on())
+    if (on()) {
       rotation("from_axis_angle", r,
                orient::quat_from_axis_angle(orient::normalized(trace_detail::lift(axis)), trace_detail::lift(angle)), true,
                axis, angle);
+      relative_to_angle(orient::math::abs(trace_detail::lift(angle)));
+    }
     return r;
   }
   static AxisAngle<T> to_axis_angle(const Quat<T>& q)
@@ -417,16 +393,25 @@ struct Traced {
         trace_detail::grade<T>(e, trace_detail::to_double<T>(orient::angle_between(got, orient::normalized(trace_detail::lift(q)))),
                                ErrorKind::wrong_rotation);
         const double off = std::fabs(trace_detail::to_double<T>(RT(axis_norm - 1)));
-        if (off / static_cast<double>(std::numeric_limits<T>::epsilon()) > agrees_ulps) {
-          e.note = "|axis| - 1 = " + exact(static_cast<T>(axis_norm - 1));
-          if (off > wrong_threshold && e.kind < ErrorKind::garbage) e.kind = ErrorKind::garbage;
-          else if (e.kind < ErrorKind::lost_precision) e.kind = ErrorKind::lost_precision;
+        const ErrorKind k = trace_detail::kind_of<T>(off, ErrorKind::garbage);
+        if (k != ErrorKind::agrees)
+          trace_detail::escalate<T>(e, k, "| |axis| - 1 |", off, "|axis| - 1 = " + exact(static_cast<T>(axis_norm - 1)));
+        // The angle itself, relative to orient's (the rotation angle above is absolute, blind to
+        // a tiny angle returned as 0) — unless the library's answer is the other branch of the
+        // same rotation, (−axis, 2π − angle), which the range check below reports.
+        const RT got_angle = trace_detail::lift(r.angle);
+        const RT pi = orient::pi<RT>();
+        if (want.angle > 0 && got_angle >= 0 && got_angle <= pi) {
+          const double rel = trace_detail::to_double<T>(RT(orient::math::abs(RT(got_angle - want.angle)) / want.angle));
+          const ErrorKind ka = trace_detail::kind_of<T>(rel, ErrorKind::lost_precision);
+          if (ka != ErrorKind::agrees)
+            trace_detail::escalate<T>(e, ka, "relative angle error", rel,
+                                      "angle " + exact(r.angle) + " vs " + exact(trace_detail::round<T>(want.angle)));
         }
-        // A correct rotation whose angle or axis is not orient's (angle outside [0, π], axis
-        // flipped) is reported as information only; the laws decide whether it matters.
-        const double angle_gap = std::fabs(trace_detail::to_double<T>(RT(trace_detail::lift(r.angle) - want.angle)));
-        if (angle_gap > wrong_threshold && e.kind <= ErrorKind::lost_precision)
-          e.note += std::string(e.note.empty() ? "" : "; ") + "angle differs from orient's by " + std::to_string(angle_gap);
+        // orient's (and the catalogue's) range for the angle is [0, π] with π the nearest T.
+        if (got_angle < 0 || r.angle > trace_detail::round<T>(pi))
+          trace_detail::escalate<T>(e, ErrorKind::wrong_branch, "angle outside [0, pi]", 0,
+                                    "angle " + exact(r.angle) + " outside [0, pi]");
       }
       trace_detail::record<T>(std::move(e));
     }
@@ -436,17 +421,21 @@ struct Traced {
     requires HasFromRotationVector<B>
   {
     const Quat<T> r = B::from_rotation_vector(v);
-    if (on()) rotation("from_rotation_vector", r, orient::quat_from_rotation_vector(trace_detail::lift(v)), true, v);
+    if (on()) {
+      rotation("from_rotation_vector", r, orient::quat_from_rotation_vector(trace_detail::lift(v)), true, v);
+      relative_to_angle(orient::norm(trace_detail::lift(v)));
+    }
     return r;
   }
-  // The rotation vector of the rotation q stands for: compared as vectors, relative to max(|r|, 1)
-  // (its length is the angle, so a length-0 answer is held to absolute error).
+  // The rotation vector of the rotation q stands for: compared as vectors, relative to |r| (its
+  // length is the angle, and a tiny rotation's vector is as well conditioned as a big one's;
+  // for the identity, absolute).
   static Vec3<T> to_rotation_vector(const Quat<T>& q)
     requires HasToRotationVector<B>
   {
     const Vec3<T> r = B::to_rotation_vector(q);
     if (on())
-      vector("to_rotation_vector", r, orient::rotation_vector_from_quat(orient::normalized(trace_detail::lift(q))), RT(1),
+      vector("to_rotation_vector", r, orient::rotation_vector_from_quat(orient::normalized(trace_detail::lift(q))), RT(0),
              q);
     return r;
   }
@@ -477,11 +466,18 @@ struct Traced {
           const RT err = orient::math::atan2(orient::norm(orient::cross(moved, target)), orient::dot(moved, target));
           trace_detail::grade<T>(e, trace_detail::to_double<T>(err), ErrorKind::wrong_rotation);
           const double off = std::fabs(trace_detail::to_double<T>(RT(n - 1)));
-          if (off / static_cast<double>(std::numeric_limits<T>::epsilon()) > agrees_ulps) {
-            e.note = "|q| - 1 = " + exact(static_cast<T>(n - 1));
-            if (off > wrong_threshold && e.kind < ErrorKind::garbage) e.kind = ErrorKind::garbage;
-            else if (e.kind < ErrorKind::lost_precision) e.kind = ErrorKind::lost_precision;
-          }
+          const ErrorKind k = trace_detail::kind_of<T>(off, ErrorKind::garbage);
+          if (k != ErrorKind::agrees) trace_detail::escalate<T>(e, k, "| |q| - 1 |", off, "|q| - 1 = " + exact(static_cast<T>(n - 1)));
+          // Minimality: the rotation's angle is the angle between a and b (any other rotation
+          // taking a to b turns further).
+          const RT between = orient::math::atan2(orient::norm(orient::cross(orient::normalized(la), target)),
+                                                 orient::dot(orient::normalized(la), target));
+          const double excess =
+              std::fabs(trace_detail::to_double<T>(RT(orient::rotation_angle(orient::normalized(got)) - between)));
+          const ErrorKind km = trace_detail::kind_of<T>(excess, ErrorKind::wrong_rotation);
+          if (km != ErrorKind::agrees)
+            trace_detail::escalate<T>(e, km, "|rotation angle - angle(a, b)| (rad)", excess,
+                                      "not the minimal rotation: turns " + std::to_string(excess) + " rad too far");
         }
       }
       trace_detail::record<T>(std::move(e));
@@ -528,6 +524,35 @@ struct Traced {
     return r;
   }
 
+  // Matrix interpolation: the reference is orient's interpolate_matrices (axis–angle) of the
+  // rotations nearest to a and b, and orient's elementwise lerp.
+  static Mat3<T> interpolate_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t)
+    requires HasMatrixInterpolation<B>
+  {
+    const Mat3<T> r = B::interpolate_matrices(a, b, t);
+    if (on())
+      matrix("interpolate_matrices", r,
+             orient::interpolate_matrices(orient::nearest_rotation(trace_detail::lift(a)),
+                                          orient::nearest_rotation(trace_detail::lift(b)), trace_detail::lift(t)),
+             a, b, t);
+    return r;
+  }
+  static Mat3<T> lerp_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t)
+    requires HasMatrixLerp<B>
+  {
+    const Mat3<T> r = B::lerp_matrices(a, b, t);
+    if (on())
+      matrix("lerp_matrices", r, orient::lerp_matrices(trace_detail::lift(a), trace_detail::lift(b), trace_detail::lift(t)),
+             a, b, t);
+    return r;
+  }
+  // Keyframe alignment changes signs only: forwarded untraced (its laws compare signs exactly).
+  static std::size_t align_keyframe_signs(std::vector<Quat<T>>& keys)
+    requires HasKeyframeAlignment<B>
+  {
+    return B::align_keyframe_signs(keys);
+  }
+
   static std::vector<EulerConvention<T>> euler_conventions()
     requires HasEuler<B>
   {
@@ -546,6 +571,31 @@ struct Traced {
             if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
           }
           return r;
+        };
+      }
+      if (c.gimbal_lock) {
+        // The flag against the exact distance from lock D of the input (the middle angle of
+        // orient's Reference-precision decomposition): required when D <= 2 eps of T, wrong when
+        // D >= 16 eps, free between (the grey zone of euler.gimbal_flag).
+        auto f = c.gimbal_lock;
+        const std::string fns = c.functions;
+        c.gimbal_lock = [f, s, label, fns](const Quat<T>& q) {
+          const bool flag = f(q);
+          if (on()) {
+            const auto want = orient::euler_from_quat(s, orient::normalized(trace_detail::lift(q)));
+            const RT d = orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(want.angles[1])
+                                                                    : orient::math::sin(want.angles[1]));
+            const double d_eps = trace_detail::to_double<T>(d) / static_cast<double>(std::numeric_limits<T>::epsilon());
+            TraceEntry e = entry("euler.gimbal_lock" + label, trace_detail::inputs_of<T>(q), flag ? "locked" : "not locked",
+                                 d_eps <= 2 ? "locked" : (d_eps >= 16 ? "not locked" : "either (grey zone)"));
+            e.functions = fns;
+            e.measure = "distance from lock D of the input, in eps";
+            e.error = trace_detail::to_double<T>(d);
+            e.error_eps = d_eps;
+            e.kind = ((d_eps <= 2 && !flag) || (d_eps >= 16 && flag)) ? ErrorKind::wrong_branch : ErrorKind::agrees;
+            trace_detail::record<T>(std::move(e));
+          }
+          return flag;
         };
       }
       if (c.from_quat) {
@@ -606,6 +656,21 @@ struct Traced {
 
  private:
   static bool on() { return current_trace().enabled; }
+
+  /// A rotation by a small angle is as well conditioned, relative to its angle, as a big one:
+  /// grade the last entry also by its error relative to the angle (a tiny rotation returned as
+  /// the identity is 100 % wrong in that measure, and nearly 0 rad wrong in absolute terms).
+  static void relative_to_angle(const RT& angle) {
+    Trace& t = current_trace();
+    if (t.entries.empty() || !(angle > 0) || !(angle < 1)) return;
+    TraceEntry& e = t.entries.back();
+    if (!(e.error == e.error) || e.measure != "rotation angle (rad)") return;
+    const double rel = e.error / trace_detail::to_double<T>(angle);
+    const ErrorKind k = trace_detail::kind_of<T>(rel, ErrorKind::lost_precision);
+    if (k != ErrorKind::agrees)
+      trace_detail::escalate<T>(e, k, "rotation error relative to the angle", rel,
+                                "relative to the rotation's angle " + exact(trace_detail::round<T>(angle)));
+  }
 
   static TraceEntry entry(std::string capability, std::string inputs, std::string observed, std::string expected) {
     TraceEntry e;
@@ -689,12 +754,23 @@ struct Traced {
         double gap = 0;
         for (std::size_t i = 0; i < 3; ++i)
           gap = std::max(gap, std::fabs(trace_detail::to_double<T>(RT(trace_detail::lift(r[i]) - want.angles[i]))));
-        if (gap > wrong_threshold) {
-          e.note = "angles differ from orient's canonical decomposition by up to " + std::to_string(gap) + " rad";
-          if (canonical && e.kind < ErrorKind::wrong_branch) e.kind = ErrorKind::wrong_branch;
-        }
+        if (gap > wrong_threshold)
+          e.note += std::string(e.note.empty() ? "" : "; ") + "angles differ from orient's canonical decomposition by up to " +
+                    std::to_string(gap) + " rad";
       } else {
-        e.note = "orient reports gimbal lock here (the split between the outer angles is arbitrary)";
+        e.note += std::string(e.note.empty() ? "" : "; ") +
+                  "orient reports gimbal lock here (the split between the outer angles is arbitrary)";
+      }
+      // A library that claims orient's ranges: outer angles in (−π, π], the middle one in
+      // [−π/2, π/2] (Tait–Bryan) or [0, π] (proper Euler), π being the nearest T (euler.hpp).
+      if (canonical) {
+        const T pi = trace_detail::round<T>(orient::pi<RT>());
+        const T half_pi = trace_detail::round<T>(RT(orient::pi<RT>() / 2));
+        const bool outer_ok = r[0] > -pi && r[0] <= pi && r[2] > -pi && r[2] <= pi;
+        const bool middle_ok = orient::is_tait_bryan(s) ? (r[1] >= -half_pi && r[1] <= half_pi) : (r[1] >= T(0) && r[1] <= pi);
+        if (!outer_ok || !middle_ok)
+          trace_detail::escalate<T>(e, ErrorKind::wrong_branch, "angles outside the claimed ranges", 0,
+                                    "angles outside orient's canonical ranges, which the library claims");
       }
     }
     trace_detail::record<T>(std::move(e));

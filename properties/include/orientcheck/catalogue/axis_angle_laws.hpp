@@ -29,6 +29,7 @@
 #include "../backend.hpp"
 #include "../classify.hpp"
 #include "../generators.hpp"
+#include "../reference.hpp"
 #include "../tolerance.hpp"
 #include "law.hpp"
 
@@ -301,6 +302,15 @@ void add_axis_angle_laws(Registry& r) {
         const T want_angle = past_pi ? T(T(2) * p - theta) : theta;
         const std::string where = "(" + exact(a) + ", " + exact(theta) + ") came back as (" + exact(back.axis) +
                                   ", " + exact(back.angle) + ")";
+        // Within the angle tolerance of pi both (a, t) and (-a, 2 pi - t) are canonical to
+        // rounding — their angles are both within 8 eps of pi and in [0, pi_T] — and they are the
+        // same rotation to 1 ulp: either answer is right there (orient's is the first in exact
+        // terms, a library that compares t with pi_T may give the other).
+        const T other_angle = past_pi ? theta : T(T(2) * p - theta);
+        const bool at_pi = orient::math::abs(T(theta - p)) <= T(ulps<T>(8) * p);
+        if (at_pi && back.angle <= p && vectors_close(back.axis, -want_axis, ulps<T>(8), T(1)) &&
+            scalars_close(back.angle, other_angle, ulps<T>(8), T(1)))
+          return;
         ad::require(vectors_close(back.axis, want_axis, ulps<T>(8), T(1)), where + ": axis");
         ad::require(scalars_close(back.angle, want_angle, ulps<T>(8), T(1)), where + ": angle");
       });
@@ -309,8 +319,11 @@ void add_axis_angle_laws(Registry& r) {
   law<HasFromRotationVector<B>, B>(
       r, "axis_angle.rotation_vector_definition",
       "from_rotation_vector(r) is the rotation by |r| about r/|r| (the reference built with orient's "
-      "quat_from_axis_angle), for lengths from subnormal to 3 pi; the zero vector is the identity",
-      "8 eps (radians): both sides round |r|/2, cos, sin and three products; 4 eps each as rotations",
+      "quat_from_axis_angle in MPFR from the exact r, rounded once), for lengths from subnormal to 3 pi; the zero vector is the identity",
+      "(4 + 2 |r|) eps (radians): the backend rounds |r| (the norm, 2 eps relative: an absolute error of "
+      "2 |r| eps in the angle, up to 19 eps at 3 pi, that no formula can avoid), then |r|/2, cos, sin and three "
+      "products (about 3 eps as a rotation); the reference is correctly rounded (1 eps). Observed <= 8.7 eps at "
+      "|r| = 8.6 (mpfr100)",
       "from_rotation_vector", "from_rotation_vector", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
@@ -318,9 +331,12 @@ void add_axis_angle_laws(Registry& r) {
         const T len = ad::draw_rotation_vector_length<T>();
         const Vec3<T> rv = len * d;
         ad::tag_angle(orient::norm(rv));
-        const Quat<T> want =
-            len == T(0) ? Quat<T>::identity() : orient::quat_from_axis_angle(rv, orient::norm(rv));
-        ad::require(rotations_close(BK::from_rotation_vector(rv), want, ulps<T>(8)),
+        // The reference in ReferenceFor<T> from the exact rv, rounded once: the library is held to
+        // the truth, not to orient's own float rounding (which would eat half the budget).
+        const Quat<T> want = len == T(0) ? Quat<T>::identity()
+                                         : reference::in_reference<T>(
+                                               [](const auto& v) { return orient::quat_from_axis_angle(v, orient::norm(v)); }, rv);
+        ad::require(rotations_close(BK::from_rotation_vector(rv), want, T(ulps<T>(4) + ulps<T>(2) * orient::norm(rv))),
                     "from_rotation_vector(" + exact(rv) + ")");
       });
 

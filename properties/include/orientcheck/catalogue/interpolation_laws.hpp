@@ -33,8 +33,6 @@
 
 namespace orientcheck {
 
-template <class B>
-concept HasKeyframeAlignment = requires(std::vector<Quat<typename B::scalar>>& v) { B::align_keyframe_signs(v); };
 
 namespace interp_detail {
 
@@ -168,14 +166,17 @@ void add_interpolation_laws(Registry& r) {
 
       // ---- monotone ----
       if (tr.monotone || known_fail("monotone"))
-      r.add("interp.monotone" + tagname, "the 4D angle from p to f(p, q, t) does not decrease as t grows",
+      r.add("interp.monotone" + tagname,
+            "the 4D angle from p to f(p, q, t) does not decrease as t grows (p taken with the sign of the "
+            "method's own start f(p, q, 0): a method may run its path from -p, the same rotation)",
             "16 eps of slack between the two angles: each is computed to ~8 eps", m.functions,
             [fn] {
-              const auto [p, q] = *gen::rotation_pair<T>();
+              const auto [p0, q] = *gen::rotation_pair<T>();
               T t1 = gen::draw(gen::unit_real<T>()), t2 = gen::draw(gen::unit_real<T>());
               if (t2 < t1) std::swap(t1, t2);
-              tag_pair(p, q);
-              const T a1 = angle4(p, fn(p, q, t1)), a2 = angle4(p, fn(p, q, t2));
+              tag_pair(p0, q);
+              const Quat<T> p = orient::dot(p0, fn(p0, q, T(0))) < T(0) ? -p0 : p0;
+              const T a1 = angle4(p, fn(p0, q, t1)), a2 = angle4(p, fn(p0, q, t2));
               if (!(a1 <= T(a2 + ulps<T>(16)))) {
                 RC_FAIL("angle at t1 = " + exact(t1) + " is " + exact(a1) + ", at t2 = " + exact(t2) + " only " +
                         exact(a2));

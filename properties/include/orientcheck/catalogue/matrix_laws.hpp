@@ -34,14 +34,6 @@ namespace orientcheck {
 
 namespace matrix_laws_detail {
 
-// Capabilities only orient's core has so far (the contract in backend.hpp does not list them):
-// matrix interpolation by way of axis–angle (slide 15) and elementwise lerp (slide 13).
-// clang-format off
-template <class B> concept HasMatrixInterpolation = requires(Mat3<typename B::scalar> m, typename B::scalar t) {
-  B::interpolate_matrices(m, m, t); };
-template <class B> concept HasMatrixLerp = requires(Mat3<typename B::scalar> m, typename B::scalar t) {
-  B::lerp_matrices(m, m, t); };
-// clang-format on
 
 /// ‖a − b‖_F.
 template <class T>
@@ -104,8 +96,6 @@ std::pair<Quat<T>, Quat<T>> draw_separated_pair(T& theta, const T& min_deficit) 
 
 template <class B>
 void add_matrix_laws(Registry& r) {
-  using matrix_laws_detail::HasMatrixInterpolation;
-  using matrix_laws_detail::HasMatrixLerp;
 
   // ---- quaternion <-> matrix round trips ----
   law<HasToMatrix<B> && HasFromMatrix<B>, B>(
