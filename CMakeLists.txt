@@ -16,6 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 option(ORIENTCHECK_BUILD_CORE_TESTS "Build the unit tests of the orientation core (lib/)" ON)
 option(ORIENTCHECK_BUILD_PROPERTIES "Build the property catalogue and its tests (properties/)" ON)
+option(ORIENTCHECK_BUILD_ACCURACY "Build the accuracy engine and its tests (accuracy/)" ON)
 option(ORIENTCHECK_WERROR "Treat compiler warnings as errors" OFF)
 option(ORIENTCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -57,7 +58,11 @@ endif()
 if(ORIENTCHECK_BUILD_PROPERTIES)
   add_subdirectory(properties)
 endif()
-# The command line needs the catalogues of every backend (properties/, ORIENTCHECK_BUILD_CONFORMANCE).
-if(TARGET orientcheck_backends)
+if(ORIENTCHECK_BUILD_ACCURACY)
+  add_subdirectory(accuracy)
+endif()
+# The command line needs the catalogues of every backend (properties/, ORIENTCHECK_BUILD_CONFORMANCE)
+# and the accuracy engine (accuracy/).
+if(TARGET orientcheck_backends AND TARGET orientcheck_accuracy_engine)
   add_subdirectory(cli)
 endif()

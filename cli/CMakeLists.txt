@@ -3,14 +3,18 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
-add_executable(orientcheck main.cpp conformance.cpp)
+add_executable(orientcheck main.cpp conformance.cpp accuracy.cpp)
 target_link_libraries(orientcheck PRIVATE orientcheck_backends orientcheck_core_catalogues CLI11::CLI11 fmt::fmt
-                                          nlohmann_json::nlohmann_json orientcheck_warnings)
+                                          nlohmann_json::nlohmann_json orientcheck_accuracy_engine orientcheck_warnings)
+# The compiler flags of this build, for the accuracy JSON's provenance.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" ORIENTCHECK_BUILD_TYPE_UPPER)
+target_compile_definitions(orientcheck PRIVATE
+  "ORIENTCHECK_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ORIENTCHECK_BUILD_TYPE_UPPER}}\"")
 # GCC 12 reports a -Wnull-dereference false positive inside libstdc++'s std::string when it
 # inlines CLI11's option parsing (basic_string.h:234, _M_dataplus._M_p): not our code and not a
 # real null pointer; the rest of the warning set stays.
 # (a source property, so that it comes after the warning set's -Wnull-dereference).
-set_source_files_properties(main.cpp conformance.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(main.cpp conformance.cpp accuracy.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # The small conformance run of CTest label conformance: every backend and property at 20 cases,
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
@@ -26,3 +30,21 @@ foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--
             -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
   set_tests_properties(conformance_usage_error_${name} PROPERTIES LABELS conformance)
 endforeach()
+
+# The accuracy command: determinism across threads and shards, and usage errors (label accuracy).
+add_test(NAME accuracy_deterministic_and_mergeable
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-run
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyDeterminism.cmake)
+set_tests_properties(accuracy_deterministic_and_mergeable PROPERTIES LABELS accuracy TIMEOUT 600)
+foreach(bad IN ITEMS "--methods;nosuch" "--precision;half" "--study;nosuch" "--shard;2/2" "--samples;0" "--bogus")
+  string(REPLACE ";" "_" name "${bad}")
+  string(REGEX REPLACE "[^A-Za-z0-9_]" "" name "${name}")
+  add_test(NAME accuracy_usage_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;${bad};--json;${CMAKE_CURRENT_BINARY_DIR}/never.json"
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
+  set_tests_properties(accuracy_usage_error_${name} PROPERTIES LABELS accuracy)
+endforeach()
+add_test(NAME accuracy_merge_rejects_malformed
+  COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;merge;${PROJECT_SOURCE_DIR}/CMakeLists.txt"
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
+set_tests_properties(accuracy_merge_rejects_malformed PROPERTIES LABELS accuracy)

@@ -1,10 +1,12 @@
 // orientcheck — the command line of the suite (build/bin/orientcheck).
 //   orientcheck conformance [options]   the property catalogue on every library (cli/conformance.cpp)
+//   orientcheck accuracy [options]      the accuracy engine (cli/accuracy.cpp); accuracy merge FILES...
 // Exit codes: 0 success, 1 orient's own core failed, 2 usage or I/O error.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "accuracy.hpp"
 #include "conformance.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   orientcheck::cli::add_conformance_command(app, exit_code);
+  orientcheck::cli::add_accuracy_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,92 @@
+// orientcheck/accuracy/study.hpp — the studies of the accuracy engine (accuracy/README.md defines
+// every metric precisely).
+//
+// Study "approximation" (grid-refined): a method's error in exact arithmetic depends only on
+//   (α, t) — α the rotation angle between p and q — because the method and slerp are both
+//   equivariant; the formula is scanned on a dense (α, t) grid in long double (ε = 5.4e-20, far
+//   below every error studied), and the largest local maxima are refined by golden-section
+//   search in MPFR (133 bits) to 4 significant digits.
+// Study "rounding" (sampled, a lower bound): random pairs in float or double — uniform on SO(3)
+//   and stratified by α, with adversarial strata near 0 and near 180° and 4D antipodes — each
+//   against the reference: exact slerp of the normalized inputs in long double, whose error
+//   (a few ε of long double, 1e-19) is below 0.001 ulp of double.
+// Every sample is generated from (seed, sample index) alone and statistics merge exactly
+// (stats.hpp), so results do not depend on the thread count or on how the samples are sharded.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "methods.hpp"
+#include "stats.hpp"
+
+namespace orientcheck::accuracy {
+
+/// The metrics of one method × precision × study × range.
+struct Metrics {
+  Statistic angle;     // 3D rotation-angle error against exact slerp (rad), after normalization
+  Statistic ulp;       // largest component error in ulps of the target format (rounding study)
+  Statistic norm;      // | |f| - 1 |
+  Statistic velocity;  // | (d angle / dt) / alpha - 1 |, in exact arithmetic (long double twin)
+  Statistic endpoint;  // max(angle(f(0), p), angle(f(1), q')) (rad)
+  void merge(const Metrics& o) {
+    angle.merge(o.angle);
+    ulp.merge(o.ulp);
+    norm.merge(o.norm);
+    velocity.merge(o.velocity);
+    endpoint.merge(o.endpoint);
+  }
+};
+
+struct StudyResult {
+  std::string method, precision, study, range;
+  std::string bound;     // how the maxima were obtained: "grid-refined", "sampled (lower bound)"
+  std::string how;       // the details of that (grid size, refinement, reference)
+  std::uint64_t samples = 0;
+  Metrics metrics;
+  // Grid-refined study only: the refined maximum of the angle error and where it is.
+  double refined_angle_max = -1;
+  double refined_alpha = 0, refined_t = 0;
+};
+
+/// The two ranges: "full" (rotations up to 180°) and "le90" (rotations <= 90°, |p·q| >= cos 45°).
+inline const char* const range_names[2] = {"full", "le90"};
+
+struct RoundingConfig {
+  std::uint64_t samples = 100000;  // per method and precision, before sharding
+  std::uint64_t seed = 20261213;
+  int threads = 1;
+  int shard = 0, shards = 1;  // this process computes samples i with i % shards == shard
+};
+
+/// Rounding study of one method in T (float or double): results for "full" and "le90".
+template <class T>
+std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c);
+
+struct GridConfig {
+  int alphas = 256;  // uniform grid in (0, π], plus 40 log-spaced angles in [1e-6, 0.1]
+  int ts = 128;      // uniform grid in [0, 1]
+  int refine = 6;    // local maxima refined per range
+  int threads = 1;
+};
+
+/// Approximation-error study of one method (exact arithmetic): results for "full" and "le90".
+std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c);
+
+/// The sample of the rounding study with index i: p, q, t in T (exactly what the method gets).
+template <class T>
+struct Sample {
+  orient::Quat<T> p, q;
+  T t;
+  int stratum;
+};
+template <class T>
+Sample<T> make_sample(std::uint64_t seed, std::uint64_t index);
+
+inline constexpr int strata = 5;
+inline const char* const stratum_names[strata] = {"uniform on SO(3)", "alpha near 0 (1e-9 .. 0.1 rad)",
+                                                   "alpha near 180 deg (pi - 1e-9 .. pi - 0.1)",
+                                                   "4D antipode: q near -p (alpha 1e-9 .. 0.1)", "alpha uniform in (0, pi]"};
+
+}  // namespace orientcheck::accuracy

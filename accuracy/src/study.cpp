@@ -1,0 +1,377 @@
+// The rounding and approximation studies (study.hpp).
+#include "orientcheck/accuracy/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+#include <orient/axis_angle.hpp>
+#include <orient/interpolate.hpp>
+#include <orient/quat.hpp>
+
+namespace orientcheck::accuracy {
+namespace {
+
+using LD = long double;
+/// The smallest rotation angle whose angular velocity is measured (see run_rounding).
+constexpr LD velocity_min_alpha = 1e-3L;
+template <class T>
+using Q = orient::Quat<T>;
+
+// ---- deterministic randomness: every sample from (seed, index) alone ----
+std::uint64_t splitmix(std::uint64_t& s) {
+  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+/// Uniform in [0, 1) with 64 random bits (long double has a 64-bit significand).
+LD uniform(std::uint64_t& s) { return std::ldexp(static_cast<LD>(splitmix(s)), -64); }
+
+/// Uniform rotation (Shoemake's subgroup algorithm), in long double.
+Q<LD> uniform_rotation(std::uint64_t& s) {
+  const LD u1 = uniform(s), u2 = uniform(s), u3 = uniform(s);
+  const LD two_pi = 6.283185307179586476925286766559005768L;
+  const LD a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return {a * std::sin(two_pi * u2), a * std::cos(two_pi * u2), b * std::sin(two_pi * u3), b * std::cos(two_pi * u3)};
+}
+/// A uniform unit axis.
+orient::Vec3<LD> uniform_axis(std::uint64_t& s) {
+  const LD z = 2 * uniform(s) - 1, phi = 6.283185307179586476925286766559005768L * uniform(s);
+  const LD r = std::sqrt(std::max(LD(0), 1 - z * z));
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+LD log_uniform(std::uint64_t& s, LD lo, LD hi) { return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uniform(s)); }
+
+template <class T>
+Q<T> round_to(const Q<LD>& q) {
+  return {static_cast<T>(q.w), static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z)};
+}
+template <class T>
+Q<LD> lift(const Q<T>& q) {
+  return {static_cast<LD>(q.w), static_cast<LD>(q.x), static_cast<LD>(q.y), static_cast<LD>(q.z)};
+}
+template <class T>
+bool finite(const Q<T>& q) {
+  return std::isfinite(static_cast<LD>(q.w)) && std::isfinite(static_cast<LD>(q.x)) && std::isfinite(static_cast<LD>(q.y)) &&
+         std::isfinite(static_cast<LD>(q.z));
+}
+
+template <class T>
+std::string hex(const T& v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", static_cast<double>(v));
+  return buf;
+}
+template <class T>
+std::string hex(const Q<T>& q) {
+  return "(" + hex(q.w) + ", " + hex(q.x) + ", " + hex(q.y) + ", " + hex(q.z) + ")";
+}
+
+/// Exact slerp of the normalized long double inputs along the short arc: the reference. Its
+/// error is a few ε of long double (orient::slerp's robust form: 4D angle by atan2, sin ratios
+/// without cancellation), i.e. about 1e-19 — 0.001 ulp of double.
+Q<LD> reference_slerp(const Q<LD>& p, const Q<LD>& q, const LD& t) {
+  return orient::slerp(orient::normalized(p), orient::normalized(q), t, orient::Path::shortest);
+}
+
+/// The 3D rotation angle from a to the normalized b.
+LD angle_to(const Q<LD>& a, const Q<LD>& b) { return orient::angle_between(orient::normalized(a), orient::normalized(b)); }
+
+}  // namespace
+
+template <class T>
+Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t s = seed ^ (0x632be59bd9b4e019ULL * (index + 1));
+  splitmix(s);
+  Sample<T> out;
+  out.stratum = static_cast<int>(index % strata);
+  const Q<LD> p = uniform_rotation(s);
+  Q<LD> q;
+  const LD pi = 3.141592653589793238462643383279502884L;
+  LD alpha = 0;
+  switch (out.stratum) {
+    case 0: q = uniform_rotation(s); break;
+    case 1: alpha = log_uniform(s, 1e-9L, 0.1L); break;
+    case 2: alpha = pi - log_uniform(s, 1e-9L, 0.1L); break;
+    case 3: alpha = log_uniform(s, 1e-9L, 0.1L); break;
+    default: alpha = pi * (1 - uniform(s)); break;
+  }
+  if (out.stratum != 0) {
+    const Q<LD> r = orient::quat_from_axis_angle(uniform_axis(s), alpha);
+    q = p * r;
+    if (out.stratum == 3) q = -q;  // the same rotation, on the far side of the 4D sphere
+  }
+  out.p = round_to<T>(p);
+  out.q = round_to<T>(q);
+  out.t = static_cast<T>(uniform(s));
+  return out;
+}
+
+template <class T>
+std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) {
+  const Interp<T>& f = m.in<T>();
+  const Interp<LD>& twin = m.in_long_double;
+  const int threads = std::max(1, c.threads);
+  std::vector<std::array<Metrics, 2>> per_thread(static_cast<std::size_t>(threads));
+  const auto work = [&](int k) {
+    std::array<Metrics, 2>& acc = per_thread[static_cast<std::size_t>(k)];
+    for (std::uint64_t i = static_cast<std::uint64_t>(c.shard) + static_cast<std::uint64_t>(k) * static_cast<std::uint64_t>(c.shards);
+         i < c.samples; i += static_cast<std::uint64_t>(threads) * static_cast<std::uint64_t>(c.shards)) {
+      const Sample<T> s = make_sample<T>(c.seed, i);
+      const Q<LD> lp = lift(s.p), lq = lift(s.q);
+      const LD lt = static_cast<LD>(s.t);
+      const Q<T> r = f(s.p, s.q, s.t);
+      // The reference: exact slerp of the normalized inputs along the short arc. Within a tie
+      // zone |p.q| <= 4 eps_T (rotations within a few ulps of 180 degrees) the short arc is not
+      // determined by the inputs — their own rounding (eps_T/2 per component) can flip the sign
+      // of the dot — so a method may take either arc there: the reference is then the one of
+      // the two arcs nearer to the result.
+      Q<LD> ref = reference_slerp(lp, lq, lt);
+      {
+        const LD d = orient::dot(orient::normalized(lp), orient::normalized(lq));
+        if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon()) && finite(r)) {
+          // The arc the short-path rule did not take: toward q if it flipped (d < 0), else toward -q.
+          const Q<LD> far_end = d < 0 ? orient::normalized(lq) : orient::normalized(Q<LD>(-lq));
+          const Q<LD> other = orient::slerp(orient::normalized(lp), far_end, lt, orient::Path::as_given);
+          const Q<LD> lr0 = lift(r);
+          if (orient::norm(lr0) > 0 && angle_to(other, lr0) < angle_to(ref, lr0)) ref = other;
+        }
+      }
+      const auto describe = [&] { return "p = " + hex(s.p) + ", q = " + hex(s.q) + ", t = " + hex(s.t); };
+      const LD alpha = angle_to(lp, lq);
+      const bool le90 = alpha <= 1.570796326794896619231321691639751442L;
+      // Every metric of this sample, computed once, then added to each range it belongs to.
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      double v_angle = nan, v_norm = nan, v_ulp = nan, v_end = nan, v_vel = -1;
+      {
+        const bool ok = finite(r);
+        const Q<LD> lr = lift(r);
+        const LD n = orient::norm(lr);
+        if (ok && n > 0) v_angle = static_cast<double>(angle_to(ref, lr));
+        if (ok) v_norm = static_cast<double>(std::fabs(n - 1));
+        // Components in ulps of T: max_i |r_i - ref_i| in units of the ulp of T at the
+        // reference's largest component (in [0.5, 1] for a unit quaternion, so the unit is
+        // eps/2 or eps). Normwise, because a component much smaller than the others carries the
+        // absolute rounding errors of the unit-size terms it is computed from: relative to itself
+        // it is ill-conditioned for every method. On the same sign of the 4D sphere as the
+        // result; a non-normalizing method is compared after normalization (in long double).
+        if (ok && n > 0) {
+          const Q<LD> rn = m.normalizes ? lr : Q<LD>(lr / n);
+          const Q<LD> want = orient::dot(ref, rn) < 0 ? Q<LD>(-ref) : ref;
+          const LD big = std::max({std::fabs(want.w), std::fabs(want.x), std::fabs(want.y), std::fabs(want.z)});
+          const LD unit = std::ldexp(LD(1), std::ilogb(big) - (std::numeric_limits<T>::digits - 1));
+          const LD err = std::max({std::fabs(rn.w - want.w), std::fabs(rn.x - want.x), std::fabs(rn.y - want.y),
+                                   std::fabs(rn.z - want.z)});
+          v_ulp = static_cast<double>(err / unit);
+        }
+        // Endpoints in T.
+        const Q<T> r0 = f(s.p, s.q, T(0)), r1 = f(s.p, s.q, T(1));
+        const double e0 = finite(r0) ? static_cast<double>(angle_to(lp, lift(r0))) : nan;
+        const double e1 = finite(r1) ? static_cast<double>(angle_to(lq, lift(r1))) : nan;
+        if (std::isfinite(e0) && std::isfinite(e1)) v_end = std::max(e0, e1);
+        // Angular velocity of the method's own formula (long double twin) at this (p, q, t), by
+        // a central difference with h = 2^-20: truncation h^2/6 phi''' ~ 1e-13 and rounding
+        // eps_ld/h ~ 5e-14 absolute, i.e. 5e-14/alpha relative: measured only for alpha >= 1e-3
+        // rad, where that noise is below 5e-11 (documented in accuracy/README.md).
+        if (alpha >= velocity_min_alpha) {
+          const LD h = std::ldexp(LD(1), -20);
+          const LD t0 = std::max(LD(0), lt - h), t1 = std::min(LD(1), lt + h);
+          const Q<LD> np = orient::normalized(lp);
+          const LD v = (angle_to(np, twin(lp, lq, t1)) - angle_to(np, twin(lp, lq, t0))) / (t1 - t0);
+          v_vel = std::isfinite(static_cast<double>(v)) ? static_cast<double>(std::fabs(v / alpha - 1)) : nan;
+        }
+      }
+      const auto add_all = [&](Metrics& mt) {
+        mt.angle.add(v_angle, i, describe);
+        mt.norm.add(v_norm, i, describe);
+        mt.ulp.add(v_ulp, i, describe);
+        mt.endpoint.add(v_end, i, describe);
+        if (!(v_vel < 0)) mt.velocity.add(v_vel, i, describe);
+      };
+      add_all(acc[0]);
+      if (le90) add_all(acc[1]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (auto& th : pool) th.join();
+
+  std::vector<StudyResult> out;
+  for (int range = 0; range < 2; ++range) {
+    StudyResult r;
+    r.method = m.name;
+    r.precision = std::is_same_v<T, float> ? "float" : "double";
+    r.study = "rounding";
+    r.range = range_names[range];
+    r.bound = "sampled (lower bound)";
+    r.how = "random pairs, 5 strata (" + std::string(stratum_names[0]) + "; " + stratum_names[1] + "; " + stratum_names[2] +
+            "; " + stratum_names[3] + "; " + stratum_names[4] +
+            "), t uniform; reference: exact slerp of the normalized inputs in long double (error ~1e-19)";
+    for (const auto& acc : per_thread) r.metrics.merge(acc[static_cast<std::size_t>(range)]);
+    r.samples = r.metrics.angle.count + r.metrics.angle.nan_count;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+template std::vector<StudyResult> run_rounding<float>(const Method&, const RoundingConfig&);
+template std::vector<StudyResult> run_rounding<double>(const Method&, const RoundingConfig&);
+template Sample<float> make_sample<float>(std::uint64_t, std::uint64_t);
+template Sample<double> make_sample<double>(std::uint64_t, std::uint64_t);
+
+// ---- approximation error in exact arithmetic ----
+namespace {
+
+/// p = identity, q = rotation by alpha about z; the error of f at (alpha, t) as a 3D angle,
+/// and the norm error. Generic over the evaluation type E (long double scan, MPFR refinement).
+template <class E>
+std::pair<E, E> approximation_error(const Interp<E>& f, const E& alpha, const E& t) {
+  const Q<E> p = Q<E>::identity();
+  const Q<E> q{orient::math::cos(E(alpha / 2)), E(0), E(0), orient::math::sin(E(alpha / 2))};
+  const Q<E> r = f(p, q, t);
+  // Exact slerp along the short arc of q as evaluated: at alpha = pi, cos(alpha/2) rounds to a
+  // tiny number of either sign, and a negative one makes -q the nearer (rotation by alpha - 2 pi).
+  const E a = q.w < E(0) ? E(alpha - E(2) * orient::pi<E>()) : alpha;
+  const Q<E> exact{orient::math::cos(E(t * a / 2)), E(0), E(0), orient::math::sin(E(t * a / 2))};
+  const E n = orient::norm(r);
+  if (!(n > 0)) return {E(std::numeric_limits<double>::quiet_NaN()), E(0)};
+  return {orient::angle_between(Q<E>(r / n), exact), orient::math::abs(E(n - 1))};
+}
+
+/// Golden-section maximization of g on [a, b] (g unimodal near the start point), 60 steps:
+/// the bracket shrinks by 0.618^60 = 3e-13 — the maximum's VALUE is then exact to far more than
+/// the 4 significant digits reported (it is flat to second order there).
+template <class E, class G>
+E golden_max(G g, E a, E b) {
+  const E r = E(0.6180339887498948482045868343656381L);
+  E c = b - r * (b - a), d = a + r * (b - a);
+  E gc = g(c), gd = g(d);
+  for (int i = 0; i < 60; ++i) {
+    if (gc > gd) {
+      b = d;
+      d = c;
+      gd = gc;
+      c = b - r * (b - a);
+      gc = g(c);
+    } else {
+      a = c;
+      c = d;
+      gc = gd;
+      d = a + r * (b - a);
+      gd = g(d);
+    }
+  }
+  return gc > gd ? c : d;
+}
+
+}  // namespace
+
+std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c) {
+  const LD pi = 3.141592653589793238462643383279502884L;
+  std::vector<LD> alphas;
+  for (int i = 0; i < 40; ++i) alphas.push_back(std::exp(std::log(1e-6L) + (std::log(0.1L) - std::log(1e-6L)) * i / 39));
+  for (int i = 1; i <= c.alphas; ++i) alphas.push_back(pi * i / c.alphas);
+  std::sort(alphas.begin(), alphas.end());
+  const int na = static_cast<int>(alphas.size()), nt = c.ts + 1;
+  std::vector<double> err(static_cast<std::size_t>(na * nt)), nerr(err.size()), verr(err.size());
+  const int threads = std::max(1, c.threads);
+  const auto work = [&](int k) {
+    for (int i = k; i < na; i += threads) {
+      for (int j = 0; j < nt; ++j) {
+        const LD t = LD(j) / c.ts;
+        const auto [e, ne] = approximation_error<LD>(m.in_long_double, alphas[static_cast<std::size_t>(i)], t);
+        err[static_cast<std::size_t>(i * nt + j)] = static_cast<double>(e);
+        nerr[static_cast<std::size_t>(i * nt + j)] = static_cast<double>(ne);
+        // Velocity: central difference of the angle from p (see run_rounding for h and for the
+        // smallest alpha measured).
+        const LD h = std::ldexp(LD(1), -20), a = alphas[static_cast<std::size_t>(i)];
+        if (a < velocity_min_alpha) {
+          verr[static_cast<std::size_t>(i * nt + j)] = -1;
+          continue;
+        }
+        const LD t0 = std::max(LD(0), t - h), t1 = std::min(LD(1), t + h);
+        const Q<LD> q{std::cos(a / 2), 0, 0, std::sin(a / 2)};
+        const Q<LD> id = Q<LD>::identity();
+        const LD v = (angle_to(id, m.in_long_double(id, q, t1)) - angle_to(id, m.in_long_double(id, q, t0))) / (t1 - t0);
+        verr[static_cast<std::size_t>(i * nt + j)] = static_cast<double>(std::fabs(v / a - 1));
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (auto& th : pool) th.join();
+
+  std::vector<StudyResult> out;
+  for (int range = 0; range < 2; ++range) {
+    const LD alpha_max = range == 0 ? pi : pi / 2;
+    StudyResult r;
+    r.method = m.name;
+    r.precision = "exact";
+    r.study = "approximation";
+    r.range = range_names[range];
+    r.bound = "grid-refined";
+    r.how = std::to_string(na) + " x " + std::to_string(nt) + " (alpha, t) grid in long double (" + std::to_string(c.alphas) +
+            " uniform alphas in (0, pi], 40 log-spaced in [1e-6, 0.1]; t = j/" + std::to_string(c.ts) + "); the " +
+            std::to_string(c.refine) + " largest local maxima refined by golden-section search in MPFR (133 bits)";
+    // Statistics over the grid (every grid point a sample; the index is the grid position).
+    struct Peak {
+      double v;
+      int i, j;
+    };
+    std::vector<Peak> peaks;
+    for (int i = 0; i < na; ++i) {
+      if (alphas[static_cast<std::size_t>(i)] > alpha_max) break;
+      for (int j = 0; j < nt; ++j) {
+        const std::size_t at = static_cast<std::size_t>(i * nt + j);
+        const auto describe = [&] {
+          return "alpha = " + hex(static_cast<double>(alphas[static_cast<std::size_t>(i)])) + ", t = " +
+                 hex(static_cast<double>(LD(j) / c.ts));
+        };
+        r.metrics.angle.add(err[at], at, describe);
+        r.metrics.norm.add(nerr[at], at, describe);
+        if (!(verr[at] < 0)) r.metrics.velocity.add(verr[at], at, describe);
+        if (j == 0 || j == nt - 1) r.metrics.endpoint.add(err[at], at, describe);
+        // A local maximum of the angle error over its 4 neighbours (within the range).
+        const auto v = err[at];
+        const auto nb = [&](int ii, int jj) {
+          if (ii < 0 || jj < 0 || ii >= na || jj >= nt || alphas[static_cast<std::size_t>(ii)] > alpha_max) return -1.0;
+          return err[static_cast<std::size_t>(ii * nt + jj)];
+        };
+        if (std::isfinite(v) && v > 0 && v >= nb(i - 1, j) && v >= nb(i + 1, j) && v >= nb(i, j - 1) && v >= nb(i, j + 1))
+          peaks.push_back({v, i, j});
+      }
+    }
+    r.samples = r.metrics.angle.count + r.metrics.angle.nan_count;
+    std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.v > b.v; });
+    if (peaks.size() > static_cast<std::size_t>(c.refine)) peaks.resize(static_cast<std::size_t>(c.refine));
+    // Refine each peak in MPFR: alternate golden-section searches in t and in alpha, within
+    // one grid cell on each side, 3 rounds.
+    for (const Peak& pk : peaks) {
+      const auto cell_lo = [&](int ii) { return ii > 0 ? alphas[static_cast<std::size_t>(ii - 1)] : alphas[0] / 2; };
+      const auto cell_hi = [&](int ii) { return ii + 1 < na ? alphas[static_cast<std::size_t>(ii + 1)] : alphas.back(); };
+      Mp alpha = Mp(alphas[static_cast<std::size_t>(pk.i)]), t = Mp(LD(pk.j) / c.ts);
+      const Mp a_lo = Mp(cell_lo(pk.i)), a_hi = std::min(Mp(cell_hi(pk.i)), Mp(alpha_max));
+      const Mp t_lo = std::max(Mp(0), Mp(LD(pk.j - 1) / c.ts)), t_hi = std::min(Mp(1), Mp(LD(pk.j + 1) / c.ts));
+      for (int round = 0; round < 3; ++round) {
+        t = golden_max<Mp>([&](const Mp& x) { return approximation_error<Mp>(m.in_mp, alpha, x).first; }, t_lo, t_hi);
+        alpha = golden_max<Mp>([&](const Mp& x) { return approximation_error<Mp>(m.in_mp, x, t).first; }, a_lo, a_hi);
+      }
+      const double v = static_cast<double>(approximation_error<Mp>(m.in_mp, alpha, t).first);
+      if (v > r.refined_angle_max) {
+        r.refined_angle_max = v;
+        r.refined_alpha = static_cast<double>(alpha);
+        r.refined_t = static_cast<double>(t);
+      }
+    }
+    if (peaks.empty()) r.refined_angle_max = r.metrics.angle.max < 0 ? 0 : r.metrics.angle.max;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace orientcheck::accuracy

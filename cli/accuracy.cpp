@@ -1,0 +1,405 @@
+// cli/accuracy.cpp — `orientcheck accuracy` and `orientcheck accuracy merge` (accuracy/README.md
+// documents the metrics and the JSON schema).
+#include "accuracy.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <mpfr.h>
+#include <unistd.h>
+
+#include <boost/version.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "orientcheck/accuracy/methods.hpp"
+#include "orientcheck/accuracy/stats.hpp"
+#include "orientcheck/accuracy/study.hpp"
+
+namespace orientcheck::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+namespace acc = orientcheck::accuracy;
+
+constexpr const char* schema_id = "orientcheck-accuracy/1";
+
+struct AccuracyOptions {
+  std::vector<std::string> methods;  // empty: all
+  std::vector<std::string> precisions{"float", "double"};
+  std::vector<std::string> studies{"approximation", "rounding"};
+  std::uint64_t samples = 100000;
+  std::uint64_t seed = 20261213;
+  int threads = 0;  // 0: every core
+  std::string shard = "0/1";
+  int grid_alphas = 256, grid_ts = 128;
+  std::string json_path, csv_path;
+};
+
+std::string hex(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+double from_hex(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+
+/// The exact state of a Statistic (merge input) and its derived values.
+json stat_state(const acc::Statistic& s) {
+  json h = json::array();
+  for (int i = 0; i < acc::Histogram::bins; ++i)
+    if (s.histogram.count[static_cast<std::size_t>(i)] != 0) h.push_back({i, s.histogram.count[static_cast<std::size_t>(i)]});
+  return {{"count", s.count},
+          {"nan_count", s.nan_count},
+          {"max", hex(s.max)},
+          {"worst_index", s.worst_index},
+          {"worst_input", s.worst_input},
+          {"sum", s.sum.to_hex()},
+          {"sum_squares", s.sum_squares.to_hex()},
+          {"histogram", h}};
+}
+acc::Statistic stat_from(const json& j) {
+  acc::Statistic s;
+  s.count = j.at("count").get<std::uint64_t>();
+  s.nan_count = j.at("nan_count").get<std::uint64_t>();
+  s.max = from_hex(j.at("max").get<std::string>());
+  s.worst_index = j.at("worst_index").get<std::uint64_t>();
+  s.worst_input = j.at("worst_input").get<std::string>();
+  s.sum = acc::ExactSum::from_hex(j.at("sum").get<std::string>());
+  s.sum_squares = acc::ExactSum::from_hex(j.at("sum_squares").get<std::string>());
+  for (const auto& b : j.at("histogram")) {
+    const int i = b.at(0).get<int>();
+    if (i < 0 || i >= acc::Histogram::bins) throw std::runtime_error("histogram bin out of range");
+    s.histogram.count[static_cast<std::size_t>(i)] = b.at(1).get<std::uint64_t>();
+  }
+  return s;
+}
+
+json number_or_null(double v, bool present) { return present && std::isfinite(v) ? json(v) : json(nullptr); }
+
+const char* const metric_names[5] = {"angle", "ulp", "norm", "velocity", "endpoint"};
+acc::Statistic& metric(acc::Metrics& m, int i) {
+  switch (i) {
+    case 0: return m.angle;
+    case 1: return m.ulp;
+    case 2: return m.norm;
+    case 3: return m.velocity;
+    default: return m.endpoint;
+  }
+}
+
+json result_json(const acc::StudyResult& r) {
+  acc::Metrics m = r.metrics;
+  const bool rounding = r.study == "rounding";
+  const double angle_max = rounding ? m.angle.max : r.refined_angle_max;
+  json j;
+  j["method"] = r.method;
+  j["precision"] = r.precision;
+  j["study"] = r.study;
+  j["range"] = r.range;
+  j["bound"] = r.bound;
+  j["how"] = r.how;
+  j["samples"] = r.samples;
+  j["angle_error_max"] = m.angle.nan_count > 0 ? json("NaN") : json(angle_max);
+  j["angle_error_mean"] = m.angle.mean();
+  j["angle_error_rms"] = m.angle.rms();
+  j["angle_error_p99"] = m.angle.percentile(0.99);
+  j["angle_error_p999"] = m.angle.percentile(0.999);
+  j["nan_results"] = m.angle.nan_count;
+  j["ulp_max"] = number_or_null(m.ulp.max, rounding && m.ulp.count > 0);
+  j["norm_error_max"] = number_or_null(m.norm.max, m.norm.count > 0);
+  j["velocity_error_max"] = number_or_null(m.velocity.max, m.velocity.count > 0);
+  j["endpoint_error_max"] = number_or_null(m.endpoint.max, m.endpoint.count > 0);
+  j["worst_input"] = rounding ? m.angle.worst_input
+                              : "alpha = " + hex(r.refined_alpha) + ", t = " + hex(r.refined_t);
+  if (!rounding) j["grid_angle_error_max"] = m.angle.max;
+  json state;
+  for (int i = 0; i < 5; ++i) state[metric_names[i]] = stat_state(metric(m, i));
+  if (!rounding) state["refined"] = {{"max", hex(r.refined_angle_max)}, {"alpha", hex(r.refined_alpha)}, {"t", hex(r.refined_t)}};
+  j["state"] = state;  // exact accumulators: what `orientcheck accuracy merge` adds up
+  return j;
+}
+
+acc::StudyResult result_from(const json& j) {
+  acc::StudyResult r;
+  r.method = j.at("method");
+  r.precision = j.at("precision");
+  r.study = j.at("study");
+  r.range = j.at("range");
+  r.bound = j.at("bound");
+  r.how = j.at("how");
+  for (int i = 0; i < 5; ++i) metric(r.metrics, i) = stat_from(j.at("state").at(metric_names[i]));
+  r.samples = r.metrics.angle.count + r.metrics.angle.nan_count;
+  if (j.at("state").contains("refined")) {
+    const json& f = j.at("state").at("refined");
+    r.refined_angle_max = from_hex(f.at("max"));
+    r.refined_alpha = from_hex(f.at("alpha"));
+    r.refined_t = from_hex(f.at("t"));
+  }
+  return r;
+}
+
+std::string today() {
+  // SOURCE_DATE_EPOCH (reproducible-builds convention) pins the date; otherwise today's, to the
+  // day, so that two runs of the same day are byte-identical.
+  std::time_t now = std::time(nullptr);
+  if (const char* e = std::getenv("SOURCE_DATE_EPOCH")) now = static_cast<std::time_t>(std::strtoll(e, nullptr, 10));
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%d", std::gmtime(&now));
+  return b;
+}
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+/// The command that regenerates these results: every option that changes them, and none that
+/// does not (threads, output paths), so that the JSON is the same whatever those are.
+std::string canonical_command(const AccuracyOptions& o) {
+  const auto join = [](const std::vector<std::string>& v) {
+    std::string j;
+    for (const auto& x : v) j += (j.empty() ? "" : ",") + x;
+    return j;
+  };
+  return fmt::format("build/bin/orientcheck accuracy --methods '{}' --precision {} --study {} --samples {} --seed {} "
+                     "--grid {} --grid-t {}{}",
+                     o.methods.empty() ? std::string("all") : join(o.methods), join(o.precisions), join(o.studies),
+                     o.samples, o.seed, o.grid_alphas, o.grid_ts, o.shard == "0/1" ? "" : " --shard " + o.shard);
+}
+
+json provenance(const AccuracyOptions& o) {
+  return {{"command", canonical_command(o)},
+          {"compiler", std::string("g++ ") + __VERSION__},
+          {"flags", ORIENTCHECK_CXX_FLAGS},
+          {"fma_contraction", false},
+          {"cpu", cpu_model()},
+          {"libraries", {{"boost", BOOST_LIB_VERSION}, {"mpfr", MPFR_VERSION_STRING}}},
+          {"reference", "rounding: exact slerp of the normalized inputs in long double (64-bit significand); "
+                        "approximation: long double scan, maxima refined in MPFR (133 bits)"},
+          {"seed", o.seed},
+          {"samples", o.samples},
+          {"shard", o.shard},
+          {"date", today()}};
+}
+
+bool write_atomically(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) {
+      std::cerr << "orientcheck accuracy: cannot write " << tmp << "\n";
+      fs::remove(tmp, ec);
+      return false;
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::cerr << "orientcheck accuracy: cannot rename " << tmp << " to " << path << ": " << ec.message() << "\n";
+    fs::remove(tmp, ec);
+    return false;
+  }
+  return true;
+}
+
+std::string csv_of(const json& results) {
+  std::string s =
+      "method,precision,study,range,bound,samples,angle_error_max,angle_error_mean,angle_error_rms,angle_error_p999,"
+      "ulp_max,norm_error_max,velocity_error_max,endpoint_error_max\n";
+  const auto cell = [](const json& v) {
+    if (v.is_null()) return std::string();
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
+    return fmt::format("{:.6g}", v.get<double>());
+  };
+  for (const json& r : results) {
+    s += fmt::format("{},{},{},{},\"{}\",{},{},{},{},{},{},{},{},{}\n", cell(r["method"]), cell(r["precision"]),
+                     cell(r["study"]), cell(r["range"]), cell(r["bound"]), cell(r["samples"]), cell(r["angle_error_max"]),
+                     cell(r["angle_error_mean"]), cell(r["angle_error_rms"]), cell(r["angle_error_p999"]),
+                     cell(r["ulp_max"]), cell(r["norm_error_max"]), cell(r["velocity_error_max"]),
+                     cell(r["endpoint_error_max"]));
+  }
+  return s;
+}
+
+int emit(const AccuracyOptions& o, const json& doc) {
+  const std::string text = doc.dump(1) + "\n";
+  if (o.json_path.empty() || o.json_path == "-") std::cout << text;
+  else if (!write_atomically(o.json_path, text)) return 2;
+  if (!o.csv_path.empty() && !write_atomically(o.csv_path, csv_of(doc["results"]))) return 2;
+  return 0;
+}
+
+int run_accuracy(const AccuracyOptions& o) {
+  std::vector<std::string> unknown;
+  const auto chosen = acc::select_methods(o.methods, unknown);
+  if (!unknown.empty()) {
+    std::cerr << "orientcheck accuracy: unknown method '" << unknown[0] << "' (see --list-methods)\n";
+    return 2;
+  }
+  for (const auto& p : o.precisions)
+    if (p != "float" && p != "double") {
+      std::cerr << "orientcheck accuracy: unknown precision '" << p << "' (float, double)\n";
+      return 2;
+    }
+  for (const auto& s : o.studies)
+    if (s != "approximation" && s != "rounding") {
+      std::cerr << "orientcheck accuracy: unknown study '" << s << "' (approximation, rounding)\n";
+      return 2;
+    }
+  int shard = 0, shards = 1;
+  if (std::sscanf(o.shard.c_str(), "%d/%d", &shard, &shards) != 2 || shards < 1 || shard < 0 || shard >= shards) {
+    std::cerr << "orientcheck accuracy: --shard must be i/N with 0 <= i < N, got '" << o.shard << "'\n";
+    return 2;
+  }
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool tty = isatty(2) != 0;
+  json results = json::array();
+  const std::size_t steps = chosen.size() * (o.studies.size());
+  std::size_t step = 0;
+  const auto progress = [&](const std::string& what) {
+    ++step;
+    if (tty) std::cerr << fmt::format("\r[{:>3}%] {:<40}", 100 * step / std::max<std::size_t>(steps, 1), what) << std::flush;
+  };
+  for (const std::string& study : o.studies) {
+    for (const acc::Method* m : chosen) {
+      progress(study + " " + m->name);
+      if (study == "approximation") {
+        if (shard != 0) continue;  // the grid study is not sharded: shard 0 computes it
+        acc::GridConfig g;
+        g.alphas = o.grid_alphas;
+        g.ts = o.grid_ts;
+        g.threads = threads;
+        for (const auto& r : acc::run_approximation(*m, g)) results.push_back(result_json(r));
+      } else {
+        acc::RoundingConfig c;
+        c.samples = o.samples;
+        c.seed = o.seed;
+        c.threads = threads;
+        c.shard = shard;
+        c.shards = shards;
+        for (const auto& p : o.precisions) {
+          const auto rs = p == "float" ? acc::run_rounding<float>(*m, c) : acc::run_rounding<double>(*m, c);
+          for (const auto& r : rs) results.push_back(result_json(r));
+        }
+      }
+    }
+  }
+  if (tty) std::cerr << "\n";
+  json doc;
+  doc["schema"] = schema_id;
+  doc["provenance"] = provenance(o);
+  doc["results"] = results;
+  return emit(o, doc);
+}
+
+int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
+  std::map<std::string, acc::StudyResult> merged;
+  std::vector<std::string> order;
+  json prov;
+  std::uint64_t seed = 0;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    std::ifstream in(files[k]);
+    if (!in) {
+      std::cerr << "orientcheck accuracy merge: cannot read " << files[k] << "\n";
+      return 2;
+    }
+    json doc;
+    try {
+      doc = json::parse(in);
+      if (doc.at("schema") != schema_id) throw std::runtime_error("schema is not " + std::string(schema_id));
+      const std::uint64_t s = doc.at("provenance").at("seed").get<std::uint64_t>();
+      if (k == 0) {
+        seed = s;
+        prov = doc.at("provenance");
+      } else if (s != seed) {
+        throw std::runtime_error("seed " + std::to_string(s) + " differs from the first file's " + std::to_string(seed));
+      }
+      for (const json& r : doc.at("results")) {
+        acc::StudyResult x = result_from(r);
+        const std::string key = x.method + "|" + x.precision + "|" + x.study + "|" + x.range;
+        auto it = merged.find(key);
+        if (it == merged.end()) {
+          order.push_back(key);
+          merged.emplace(key, std::move(x));
+        } else {
+          it->second.metrics.merge(x.metrics);
+          it->second.samples = it->second.metrics.angle.count + it->second.metrics.angle.nan_count;
+          if (x.refined_angle_max > it->second.refined_angle_max) {
+            it->second.refined_angle_max = x.refined_angle_max;
+            it->second.refined_alpha = x.refined_alpha;
+            it->second.refined_t = x.refined_t;
+          }
+        }
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "orientcheck accuracy merge: " << files[k] << ": " << e.what() << "\n";
+      return 2;
+    }
+  }
+  json results = json::array();
+  for (const auto& key : order) results.push_back(result_json(merged.at(key)));
+  json doc;
+  doc["schema"] = schema_id;
+  prov["shard"] = "merged from " + std::to_string(files.size()) + " files";
+  doc["provenance"] = prov;
+  doc["results"] = results;
+  return emit(o, doc);
+}
+
+}  // namespace
+
+void add_accuracy_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<AccuracyOptions>();
+  CLI::App* sub = app.add_subcommand("accuracy", "Measure interpolation methods against high-precision references");
+  sub->add_option("--methods", o->methods, "Methods (comma-separated; 'prefix*'; default all)")->delimiter(',');
+  sub->add_option("--precision", o->precisions, "float, double (rounding study)")->delimiter(',')->capture_default_str();
+  sub->add_option("--study", o->studies, "approximation, rounding")->delimiter(',')->capture_default_str();
+  sub->add_option("--samples", o->samples, "Samples per method and precision (rounding study)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--seed", o->seed, "Seed of the samples")->capture_default_str();
+  sub->add_option("--threads", o->threads, "Threads (0: every core); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--shard", o->shard, "i/N: compute the i-th of N interleaved parts (merge them with 'merge')")
+      ->capture_default_str();
+  sub->add_option("--grid", o->grid_alphas, "Uniform angles of the approximation grid")->capture_default_str()->check(CLI::Range(4, 100000));
+  sub->add_option("--grid-t", o->grid_ts, "Steps in t of the approximation grid")->capture_default_str()->check(CLI::Range(2, 100000));
+  sub->add_option("--json", o->json_path, "JSON output file (default: stdout)");
+  sub->add_option("--csv", o->csv_path, "CSV output file");
+  auto list = std::make_shared<bool>(false);
+  sub->add_flag("--list-methods", *list, "List the methods and exit");
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* merge = sub->add_subcommand("merge", "Merge shard outputs exactly (counts, maxima, sums, histograms)");
+  merge->add_option("files", *files, "JSON files from 'orientcheck accuracy --shard i/N'")->required()->check(CLI::ExistingFile);
+  merge->add_option("--json", o->json_path, "JSON output file (default: stdout)");
+  merge->add_option("--csv", o->csv_path, "CSV output file");
+  merge->callback([o, files, &exit_code] { exit_code = run_merge(*files, *o); });
+  sub->callback([o, &exit_code, list, sub] {
+    if (sub->got_subcommand("merge")) return;
+    if (*list) {
+      for (const auto& m : orientcheck::accuracy::methods()) std::cout << m.name << "  " << m.functions << "\n";
+      exit_code = 0;
+      return;
+    }
+    exit_code = run_accuracy(*o);
+  });
+}
+
+}  // namespace orientcheck::cli
