@@ -20,6 +20,7 @@
 #include <map>
 #include <thread>
 
+#include "orientcheck/accuracy/drift.hpp"
 #include "orientcheck/accuracy/methods.hpp"
 #include "orientcheck/accuracy/stats.hpp"
 #include "orientcheck/accuracy/study.hpp"
@@ -35,7 +36,8 @@ constexpr const char* schema_id = "orientcheck-accuracy/1";
 struct AccuracyOptions {
   std::vector<std::string> methods;  // empty: all
   std::vector<std::string> precisions{"float", "double"};
-  std::vector<std::string> studies{"approximation", "rounding"};
+  std::vector<std::string> studies{"approximation", "rounding", "search", "drift"};
+  int drift_steps = 1000000;
   std::uint64_t samples = 100000;
   std::uint64_t seed = 20261213;
   int threads = 0;  // 0: every core
@@ -98,7 +100,7 @@ acc::Statistic& metric(acc::Metrics& m, int i) {
 json result_json(const acc::StudyResult& r) {
   acc::Metrics m = r.metrics;
   const bool rounding = r.study == "rounding";
-  const double angle_max = rounding ? m.angle.max : r.refined_angle_max;
+  const double angle_max = r.study == "approximation" ? r.refined_angle_max : m.angle.max;
   json j;
   j["method"] = r.method;
   j["precision"] = r.precision;
@@ -117,12 +119,18 @@ json result_json(const acc::StudyResult& r) {
   j["norm_error_max"] = number_or_null(m.norm.max, m.norm.count > 0);
   j["velocity_error_max"] = number_or_null(m.velocity.max, m.velocity.count > 0);
   j["endpoint_error_max"] = number_or_null(m.endpoint.max, m.endpoint.count > 0);
-  j["worst_input"] = rounding ? m.angle.worst_input
-                              : "alpha = " + hex(r.refined_alpha) + ", t = " + hex(r.refined_t);
-  if (!rounding) j["grid_angle_error_max"] = m.angle.max;
+  j["worst_input"] = r.study != "approximation" ? m.angle.worst_input
+                                             : "alpha = " + hex(r.refined_alpha) + ", t = " + hex(r.refined_t);
+  if (r.study == "approximation") j["grid_angle_error_max"] = m.angle.max;
+  if (r.certified)
+    j["angle_error_max_certified"] = {{"lower", r.certified_lower},
+                                      {"upper", r.certified_upper},
+                                      {"width", r.certified_upper - r.certified_lower},
+                                      {"how", "MPFI enclosure (134 bits) of the worst sample's angle error"}};
   json state;
   for (int i = 0; i < 5; ++i) state[metric_names[i]] = stat_state(metric(m, i));
-  if (!rounding) state["refined"] = {{"max", hex(r.refined_angle_max)}, {"alpha", hex(r.refined_alpha)}, {"t", hex(r.refined_t)}};
+  if (r.study == "approximation") state["refined"] = {{"max", hex(r.refined_angle_max)}, {"alpha", hex(r.refined_alpha)}, {"t", hex(r.refined_t)}};
+  if (r.certified) state["certified"] = {{"lower", hex(r.certified_lower)}, {"upper", hex(r.certified_upper)}};
   j["state"] = state;  // exact accumulators: what `orientcheck accuracy merge` adds up
   return j;
 }
@@ -142,6 +150,11 @@ acc::StudyResult result_from(const json& j) {
     r.refined_angle_max = from_hex(f.at("max"));
     r.refined_alpha = from_hex(f.at("alpha"));
     r.refined_t = from_hex(f.at("t"));
+  }
+  if (j.at("state").contains("certified")) {
+    r.certified = true;
+    r.certified_lower = from_hex(j.at("state").at("certified").at("lower"));
+    r.certified_upper = from_hex(j.at("state").at("certified").at("upper"));
   }
   return r;
 }
@@ -173,9 +186,9 @@ std::string canonical_command(const AccuracyOptions& o) {
     return j;
   };
   return fmt::format("build/bin/orientcheck accuracy --methods '{}' --precision {} --study {} --samples {} --seed {} "
-                     "--grid {} --grid-t {}{}",
+                     "--grid {} --grid-t {} --drift-steps {}{}",
                      o.methods.empty() ? std::string("all") : join(o.methods), join(o.precisions), join(o.studies),
-                     o.samples, o.seed, o.grid_alphas, o.grid_ts, o.shard == "0/1" ? "" : " --shard " + o.shard);
+                     o.samples, o.seed, o.grid_alphas, o.grid_ts, o.drift_steps, o.shard == "0/1" ? "" : " --shard " + o.shard);
 }
 
 json provenance(const AccuracyOptions& o) {
@@ -245,6 +258,43 @@ int emit(const AccuracyOptions& o, const json& doc) {
   return 0;
 }
 
+/// Study 4: repeated composition of the same small rotation (0.01 rad about (1, 2, 3)) and of a
+/// random sequence of them, quaternion versus matrix, renormalized never / every 1, 10, 100
+/// steps, in float and double; each curve against the exact MPFR product (drift.hpp).
+json run_drift_configs(const AccuracyOptions& o) {
+  json out = json::array();
+  for (const std::string& prec : o.precisions) {
+    for (const bool same : {true, false}) {
+      for (const auto rep : {acc::Representation::quaternion, acc::Representation::matrix}) {
+        for (const int k : {0, 1, 10, 100}) {
+          acc::DriftConfig c;
+          // The random sequence's reference is an O(N) MPFR product (1.3 µs per step): capped at 10^5 steps.
+          c.max_steps = same ? o.drift_steps : std::min(o.drift_steps, 100000);
+          c.renormalize_every = k;
+          c.rep = rep;
+          c.same_step = same;
+          c.seed = o.seed;
+          const acc::DriftResult r = prec == "float" ? acc::run_drift_study<float>(c) : acc::run_drift_study<double>(c);
+          json pts = json::array();
+          for (const auto& p : r.points)
+            pts.push_back({{"steps", p.steps},
+                           {"norm_or_orthogonality_error", p.norm_or_orthogonality_error},
+                           {"determinant_error", std::isfinite(p.determinant_error) ? json(p.determinant_error) : json(nullptr)},
+                           {"angle_error", p.angle_error_rad}});
+          out.push_back({{"precision", prec},
+                         {"representation", rep == acc::Representation::quaternion ? "quaternion" : "matrix"},
+                         {"steps", same ? "same rotation 0.01 rad about (1, 2, 3)" : "random axes, 0.01 rad each"},
+                         {"renormalize_every", k},
+                         {"label", acc::describe(c)},
+                         {"reference", r.reference},
+                         {"points", pts}});
+        }
+      }
+    }
+  }
+  return out;
+}
+
 int run_accuracy(const AccuracyOptions& o) {
   std::vector<std::string> unknown;
   const auto chosen = acc::select_methods(o.methods, unknown);
@@ -258,8 +308,8 @@ int run_accuracy(const AccuracyOptions& o) {
       return 2;
     }
   for (const auto& s : o.studies)
-    if (s != "approximation" && s != "rounding") {
-      std::cerr << "orientcheck accuracy: unknown study '" << s << "' (approximation, rounding)\n";
+    if (s != "approximation" && s != "rounding" && s != "search" && s != "drift") {
+      std::cerr << "orientcheck accuracy: unknown study '" << s << "' (approximation, rounding, search, drift)\n";
       return 2;
     }
   int shard = 0, shards = 1;
@@ -276,7 +326,13 @@ int run_accuracy(const AccuracyOptions& o) {
     ++step;
     if (tty) std::cerr << fmt::format("\r[{:>3}%] {:<40}", 100 * step / std::max<std::size_t>(steps, 1), what) << std::flush;
   };
+  json drift = json::array();
   for (const std::string& study : o.studies) {
+    if (study == "drift") {
+      progress("drift");
+      if (shard == 0) drift = run_drift_configs(o);
+      continue;
+    }
     for (const acc::Method* m : chosen) {
       progress(study + " " + m->name);
       if (study == "approximation") {
@@ -286,6 +342,14 @@ int run_accuracy(const AccuracyOptions& o) {
         g.ts = o.grid_ts;
         g.threads = threads;
         for (const auto& r : acc::run_approximation(*m, g)) results.push_back(result_json(r));
+      } else if (study == "search") {
+        if (shard != 0) continue;  // the search starts from the whole sample set: shard 0 runs it
+        acc::RoundingConfig c;
+        c.samples = std::min<std::uint64_t>(o.samples, 20000);  // the starts come from the first 20000 samples
+        c.seed = o.seed;
+        acc::SearchConfig sc;
+        for (const auto& p : o.precisions)
+          results.push_back(result_json(p == "float" ? acc::run_search<float>(*m, c, sc) : acc::run_search<double>(*m, c, sc)));
       } else {
         acc::RoundingConfig c;
         c.samples = o.samples;
@@ -305,6 +369,7 @@ int run_accuracy(const AccuracyOptions& o) {
   doc["schema"] = schema_id;
   doc["provenance"] = provenance(o);
   doc["results"] = results;
+  if (!drift.empty()) doc["drift"] = drift;
   return emit(o, doc);
 }
 
@@ -340,6 +405,12 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
         } else {
           it->second.metrics.merge(x.metrics);
           it->second.samples = it->second.metrics.angle.count + it->second.metrics.angle.nan_count;
+          // The certificate belongs to the maximum: keep the one of the file the maximum came from.
+          if (x.certified && it->second.metrics.angle.worst_index == x.metrics.angle.worst_index) {
+            it->second.certified = true;
+            it->second.certified_lower = x.certified_lower;
+            it->second.certified_upper = x.certified_upper;
+          }
           if (x.refined_angle_max > it->second.refined_angle_max) {
             it->second.refined_angle_max = x.refined_angle_max;
             it->second.refined_alpha = x.refined_alpha;
@@ -369,7 +440,7 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("accuracy", "Measure interpolation methods against high-precision references");
   sub->add_option("--methods", o->methods, "Methods (comma-separated; 'prefix*'; default all)")->delimiter(',');
   sub->add_option("--precision", o->precisions, "float, double (rounding study)")->delimiter(',')->capture_default_str();
-  sub->add_option("--study", o->studies, "approximation, rounding")->delimiter(',')->capture_default_str();
+  sub->add_option("--study", o->studies, "approximation, rounding, search, drift")->delimiter(',')->capture_default_str();
   sub->add_option("--samples", o->samples, "Samples per method and precision (rounding study)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -381,6 +452,7 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--grid", o->grid_alphas, "Uniform angles of the approximation grid")->capture_default_str()->check(CLI::Range(4, 100000));
   sub->add_option("--grid-t", o->grid_ts, "Steps in t of the approximation grid")->capture_default_str()->check(CLI::Range(2, 100000));
+  sub->add_option("--drift-steps", o->drift_steps, "Largest N of the drift study")->capture_default_str()->check(CLI::Range(1, 100000000));
   sub->add_option("--json", o->json_path, "JSON output file (default: stdout)");
   sub->add_option("--csv", o->csv_path, "CSV output file");
   auto list = std::make_shared<bool>(false);

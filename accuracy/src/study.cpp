@@ -1,6 +1,9 @@
 // The rounding and approximation studies (study.hpp).
 #include "orientcheck/accuracy/study.hpp"
 
+#include "orientcheck/accuracy/certify.hpp"
+#include "orientcheck/accuracy/reference.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -70,13 +73,6 @@ std::string hex(const Q<T>& q) {
   return "(" + hex(q.w) + ", " + hex(q.x) + ", " + hex(q.y) + ", " + hex(q.z) + ")";
 }
 
-/// Exact slerp of the normalized long double inputs along the short arc: the reference. Its
-/// error is a few ε of long double (orient::slerp's robust form: 4D angle by atan2, sin ratios
-/// without cancellation), i.e. about 1e-19 — 0.001 ulp of double.
-Q<LD> reference_slerp(const Q<LD>& p, const Q<LD>& q, const LD& t) {
-  return orient::slerp(orient::normalized(p), orient::normalized(q), t, orient::Path::shortest);
-}
-
 /// The 3D rotation angle from a to the normalized b.
 LD angle_to(const Q<LD>& a, const Q<LD>& b) { return orient::angle_between(orient::normalized(a), orient::normalized(b)); }
 
@@ -110,6 +106,32 @@ Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
   return out;
 }
 
+/// Re-evaluate the angle error of the worst sample in MPFI (certify.hpp, 134 bits) and store
+/// the enclosure in r: the reported maximum is then certified, not only computed.
+template <class T>
+void certify_maximum(const Interp<T>& f, std::uint64_t seed, StudyResult& r) {
+  const Statistic& a = r.metrics.angle;
+  if (a.worst_index == std::numeric_limits<std::uint64_t>::max() || !std::isfinite(a.max)) return;
+  const Sample<T> s = make_sample<T>(seed, a.worst_index);
+  const Q<T> res = f(s.p, s.q, s.t);
+  Certificate<40> c = certify<40>(s.p, s.q, s.t, res, orient::Path::shortest);
+  if (!c.valid) return;
+  Bounds b = bounds(c.angle);
+  // In the tie zone the nearer of the two arcs is the reference (see run_rounding).
+  const LD d = orient::dot(orient::normalized(lift(s.p)), orient::normalized(lift(s.q)));
+  if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
+    const Q<T> far_end = d < 0 ? s.q : Q<T>(-s.q);
+    Certificate<40> o = certify<40>(s.p, far_end, s.t, res, orient::Path::as_given);
+    if (o.valid) {
+      const Bounds bo = bounds(o.angle);
+      if (bo.upper < b.lower) b = bo;
+    }
+  }
+  r.certified = true;
+  r.certified_lower = b.lower;
+  r.certified_upper = b.upper;
+}
+
 template <class T>
 std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) {
   const Interp<T>& f = m.in<T>();
@@ -124,20 +146,20 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
       const Q<LD> lp = lift(s.p), lq = lift(s.q);
       const LD lt = static_cast<LD>(s.t);
       const Q<T> r = f(s.p, s.q, s.t);
-      // The reference: exact slerp of the normalized inputs along the short arc. Within a tie
+      // The reference: exact slerp of the normalized inputs along the short arc, from the T
+      // inputs directly (reference.hpp: long double, componentwise error <= (24 + 23 t) 2^-64,
+      // i.e. <= 2.6e-18, measured <= 4 2^-64; the short-arc sign decided exactly). Within a tie
       // zone |p.q| <= 4 eps_T (rotations within a few ulps of 180 degrees) the short arc is not
       // determined by the inputs — their own rounding (eps_T/2 per component) can flip the sign
       // of the dot — so a method may take either arc there: the reference is then the one of
       // the two arcs nearer to the result.
-      Q<LD> ref = reference_slerp(lp, lq, lt);
-      {
+      Q<LD> ref = slerp_reference(s.p, s.q, s.t, orient::Path::shortest).value;
+      if (finite(r) && orient::norm(lift(r)) > 0) {
         const LD d = orient::dot(orient::normalized(lp), orient::normalized(lq));
-        if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon()) && finite(r)) {
-          // The arc the short-path rule did not take: toward q if it flipped (d < 0), else toward -q.
-          const Q<LD> far_end = d < 0 ? orient::normalized(lq) : orient::normalized(Q<LD>(-lq));
-          const Q<LD> other = orient::slerp(orient::normalized(lp), far_end, lt, orient::Path::as_given);
-          const Q<LD> lr0 = lift(r);
-          if (orient::norm(lr0) > 0 && angle_to(other, lr0) < angle_to(ref, lr0)) ref = other;
+        if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
+          const Q<T> far_end = d < 0 ? s.q : Q<T>(-s.q);  // the arc the short-path rule did not take
+          const Q<LD> other = slerp_reference(s.p, far_end, s.t, orient::Path::as_given).value;
+          if (angle_to(other, lift(r)) < angle_to(ref, lift(r))) ref = other;
         }
       }
       const auto describe = [&] { return "p = " + hex(s.p) + ", q = " + hex(s.q) + ", t = " + hex(s.t); };
@@ -213,11 +235,107 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
             "), t uniform; reference: exact slerp of the normalized inputs in long double (error ~1e-19)";
     for (const auto& acc : per_thread) r.metrics.merge(acc[static_cast<std::size_t>(range)]);
     r.samples = r.metrics.angle.count + r.metrics.angle.nan_count;
+    certify_maximum<T>(f, c.seed, r);
     out.push_back(std::move(r));
   }
   return out;
 }
 
+/// The angle error of f at (p, q, t) against the reference of run_rounding (tie zone included).
+template <class T>
+double angle_error_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T& t) {
+  const Q<T> r = f(p, q, t);
+  if (!finite(r)) return std::numeric_limits<double>::infinity();
+  const Q<LD> lp = lift(p), lq = lift(q), lr = lift(r);
+  if (!(orient::norm(lr) > 0)) return std::numeric_limits<double>::infinity();
+  const LD lt = static_cast<LD>(t);
+  (void)lt;
+  LD err = angle_to(slerp_reference(p, q, t, orient::Path::shortest).value, lr);
+  const LD d = orient::dot(orient::normalized(lp), orient::normalized(lq));
+  if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
+    const Q<T> far_end = d < 0 ? q : Q<T>(-q);
+    err = std::min(err, angle_to(slerp_reference(p, far_end, t, orient::Path::as_given).value, lr));
+  }
+  return static_cast<double>(err);
+}
+
+template <class T>
+T step_ulps(T v, int k) {
+  const T dir = k > 0 ? std::numeric_limits<T>::infinity() : -std::numeric_limits<T>::infinity();
+  for (int i = 0; i < (k > 0 ? k : -k); ++i) v = std::nextafter(v, dir);
+  return v;
+}
+
+template <class T>
+StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchConfig& sc) {
+  const Interp<T>& f = m.in<T>();
+  // The worst starting samples: rank the rounding study's samples by angle error.
+  std::vector<std::pair<double, std::uint64_t>> ranked;
+  for (std::uint64_t i = static_cast<std::uint64_t>(c.shard); i < c.samples; i += static_cast<std::uint64_t>(c.shards)) {
+    const Sample<T> s = make_sample<T>(c.seed, i);
+    ranked.push_back({angle_error_at<T>(f, s.p, s.q, s.t), i});
+  }
+  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+  if (ranked.size() > static_cast<std::size_t>(sc.starts)) ranked.resize(static_cast<std::size_t>(sc.starts));
+  StudyResult out;
+  out.method = m.name;
+  out.precision = std::is_same_v<T, float> ? "float" : "double";
+  out.study = "search";
+  out.range = "full";
+  out.bound = "targeted search (lower bound)";
+  const double start_max = ranked.empty() ? 0 : ranked.front().first;
+  std::uint64_t evaluations = 0;
+  for (std::size_t k = 0; k < ranked.size(); ++k) {
+    const Sample<T> s0 = make_sample<T>(c.seed, ranked[k].second);
+    std::array<T, 9> x{s0.p.w, s0.p.x, s0.p.y, s0.p.z, s0.q.w, s0.q.x, s0.q.y, s0.q.z, s0.t};
+    // Neighbouring floats of a rounded unit quaternion stay rounded unit quaternions only if
+    // their norm stays within rounding of 1: steps that take |p| or |q| more than 2 eps from 1
+    // (a correctly rounded unit quaternion is within eps of it) are not taken.
+    const auto unit_enough = [](const std::array<T, 9>& v, std::size_t o) {
+      const LD n = std::sqrt(static_cast<LD>(v[o]) * v[o] + static_cast<LD>(v[o + 1]) * v[o + 1] +
+                             static_cast<LD>(v[o + 2]) * v[o + 2] + static_cast<LD>(v[o + 3]) * v[o + 3]);
+      return std::fabs(n - 1) <= 2 * static_cast<LD>(std::numeric_limits<T>::epsilon());
+    };
+    const auto eval = [&](const std::array<T, 9>& v) {
+      ++evaluations;
+      if (!(v[8] >= T(0) && v[8] <= T(1)) || !unit_enough(v, 0) || !unit_enough(v, 4)) return -1.0;
+      return angle_error_at<T>(f, Q<T>{v[0], v[1], v[2], v[3]}, Q<T>{v[4], v[5], v[6], v[7]}, v[8]);
+    };
+    double best = eval(x);
+    int used = 1;
+    bool improved = true;
+    while (improved && used < sc.evaluations) {
+      improved = false;
+      for (int coord = 0; coord < 9 && used < sc.evaluations; ++coord) {
+        for (int step : {1, -1, 4, -4, 16, -16, 64, -64, 256, -256}) {
+          std::array<T, 9> y = x;
+          y[static_cast<std::size_t>(coord)] = step_ulps(y[static_cast<std::size_t>(coord)], step);
+          const double e = eval(y);
+          ++used;
+          if (e > best) {
+            best = e;
+            x = y;
+            improved = true;
+            break;
+          }
+        }
+      }
+    }
+    const auto describe = [&] {
+      return "p = " + hex(Q<T>{x[0], x[1], x[2], x[3]}) + ", q = " + hex(Q<T>{x[4], x[5], x[6], x[7]}) + ", t = " + hex(x[8]);
+    };
+    out.metrics.angle.add(best, k, describe);
+  }
+  out.samples = out.metrics.angle.count + out.metrics.angle.nan_count;  // the starts (evaluations are in `how`)
+  out.how = std::to_string(evaluations) + " evaluations: hill-climb in ulp steps (1..256) of the 9 inputs from the " + std::to_string(ranked.size()) +
+            " worst of " + std::to_string(c.samples) + " rounding samples, " + std::to_string(sc.evaluations) +
+            " evaluations each, inputs kept unit to 2 eps; the rounding study's maximum was " + hex(start_max) +
+            (start_max > 0 && out.metrics.angle.max > 0 ? ", grown by a factor " + std::to_string(out.metrics.angle.max / start_max) : "");
+  return out;
+}
+
+template StudyResult run_search<float>(const Method&, const RoundingConfig&, const SearchConfig&);
+template StudyResult run_search<double>(const Method&, const RoundingConfig&, const SearchConfig&);
 template std::vector<StudyResult> run_rounding<float>(const Method&, const RoundingConfig&);
 template std::vector<StudyResult> run_rounding<double>(const Method&, const RoundingConfig&);
 template Sample<float> make_sample<float>(std::uint64_t, std::uint64_t);

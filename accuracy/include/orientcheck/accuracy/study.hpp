@@ -8,8 +8,9 @@
 //   search in MPFR (133 bits) to 4 significant digits.
 // Study "rounding" (sampled, a lower bound): random pairs in float or double — uniform on SO(3)
 //   and stratified by α, with adversarial strata near 0 and near 180° and 4D antipodes — each
-//   against the reference: exact slerp of the normalized inputs in long double, whose error
-//   (a few ε of long double, 1e-19) is below 0.001 ulp of double.
+//   against the reference: exact slerp of the normalized inputs in long double (reference.hpp,
+//   componentwise error <= 2.6e-18 proven, ~2e-19 measured: below 0.02 ulp of double); the
+//   maximum of each range is then certified: re-evaluated in MPFI, reported as an enclosure.
 // Every sample is generated from (seed, sample index) alone and statistics merge exactly
 // (stats.hpp), so results do not depend on the thread count or on how the samples are sharded.
 #pragma once
@@ -48,6 +49,9 @@ struct StudyResult {
   // Grid-refined study only: the refined maximum of the angle error and where it is.
   double refined_angle_max = -1;
   double refined_alpha = 0, refined_t = 0;
+  // Rounding study: the maximum's angle error re-evaluated in MPFI (certify.hpp): an enclosure.
+  bool certified = false;
+  double certified_lower = 0, certified_upper = 0;
 };
 
 /// The two ranges: "full" (rotations up to 180°) and "le90" (rotations <= 90°, |p·q| >= cos 45°).
@@ -73,6 +77,19 @@ struct GridConfig {
 
 /// Approximation-error study of one method (exact arithmetic): results for "full" and "le90".
 std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c);
+
+struct SearchConfig {
+  int starts = 8;          // the worst samples of the rounding study to start from
+  int evaluations = 4000;  // budget per start
+};
+
+/// Targeted search (study 3): from the `starts` worst samples of a rounding run (their indices
+/// are recomputed from the seed), hill-climb over neighbouring floats — steps of 1, 4, 16, ...
+/// ulps of each of the 9 input components (p, q, t) — to maximize the angle error. Results for
+/// "full" (the le90 restriction is not kept during the climb): the largest error found, with
+/// its input, and in `how` the rounding study's maximum it grew from.
+template <class T>
+StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchConfig& s);
 
 /// The sample of the rounding study with index i: p, q, t in T (exactly what the method gets).
 template <class T>
