@@ -10,6 +10,7 @@
 
 #include <boost/version.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,7 @@
 #include "orientcheck/accuracy/methods.hpp"
 #include "orientcheck/accuracy/stats.hpp"
 #include "orientcheck/accuracy/study.hpp"
+#include "orientcheck/backend_list.hpp"
 
 namespace orientcheck::cli {
 namespace {
@@ -295,6 +297,43 @@ json run_drift_configs(const AccuracyOptions& o) {
   return out;
 }
 
+/// The library adapters' interpolation methods (properties/backends/), as "<library>.<method>"
+/// in the library's own precision; measured by the rounding and search studies (they claim
+/// slerp or are the library's own formula: there is no exact-arithmetic twin to scan).
+void add_library_methods() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  for (const BackendCatalogue& b : third_party_catalogues()) {
+    const auto add_all = [&](const auto& interpolators) {
+      for (const auto& in : interpolators) {
+        acc::Method m;
+        m.name = b.library + "." + in.name;
+        m.functions = in.functions + " (" + b.library + " " + b.version + ")";
+        m.normalizes = in.traits.normalizes;
+        m.exact_slerp = in.traits.exact_slerp;
+        m.shortest_path = in.traits.shortest_path;
+        m.library = true;
+        using Fn = std::decay_t<decltype(in.fn)>;
+        if constexpr (std::is_same_v<Fn, acc::Interp<float>>) m.in_float = in.fn;
+        else m.in_double = in.fn;
+        // Only methods that interpolate along the short arc are compared with the short-arc
+        // reference; as-given methods (OGRE's default Slerp, glm::mix) would be "wrong" by
+        // design on half the pairs.
+        if (!m.shortest_path) continue;
+        // The same method in the library's other precision joins the first one.
+        auto& reg = acc::registry();
+        const auto same = std::find_if(reg.begin(), reg.end(), [&](const acc::Method& x) { return x.name == m.name; });
+        if (same == reg.end()) reg.push_back(std::move(m));
+        else if (m.in_float) same->in_float = m.in_float;
+        else same->in_double = m.in_double;
+      }
+    };
+    if (b.float_interpolators) add_all(b.float_interpolators());
+    if (b.double_interpolators) add_all(b.double_interpolators());
+  }
+}
+
 int run_accuracy(const AccuracyOptions& o) {
   std::vector<std::string> unknown;
   const auto chosen = acc::select_methods(o.methods, unknown);
@@ -335,6 +374,7 @@ int run_accuracy(const AccuracyOptions& o) {
     }
     for (const acc::Method* m : chosen) {
       progress(study + " " + m->name);
+      if (study == "approximation" && !m->in_long_double) continue;  // a library method: no exact twin
       if (study == "approximation") {
         if (shard != 0) continue;  // the grid study is not sharded: shard 0 computes it
         acc::GridConfig g;
@@ -348,8 +388,10 @@ int run_accuracy(const AccuracyOptions& o) {
         c.samples = std::min<std::uint64_t>(o.samples, 20000);  // the starts come from the first 20000 samples
         c.seed = o.seed;
         acc::SearchConfig sc;
-        for (const auto& p : o.precisions)
+        for (const auto& p : o.precisions) {
+          if ((p == "float" && !m->in_float) || (p == "double" && !m->in_double)) continue;
           results.push_back(result_json(p == "float" ? acc::run_search<float>(*m, c, sc) : acc::run_search<double>(*m, c, sc)));
+        }
       } else {
         acc::RoundingConfig c;
         c.samples = o.samples;
@@ -358,6 +400,7 @@ int run_accuracy(const AccuracyOptions& o) {
         c.shard = shard;
         c.shards = shards;
         for (const auto& p : o.precisions) {
+          if ((p == "float" && !m->in_float) || (p == "double" && !m->in_double)) continue;
           const auto rs = p == "float" ? acc::run_rounding<float>(*m, c) : acc::run_rounding<double>(*m, c);
           for (const auto& r : rs) results.push_back(result_json(r));
         }
@@ -464,6 +507,7 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   merge->add_option("--csv", o->csv_path, "CSV output file");
   merge->callback([o, files, &exit_code] { exit_code = run_merge(*files, *o); });
   sub->callback([o, &exit_code, list, sub] {
+    add_library_methods();
     if (sub->got_subcommand("merge")) return;
     if (*list) {
       for (const auto& m : orientcheck::accuracy::methods()) std::cout << m.name << "  " << m.functions << "\n";

@@ -1,6 +1,7 @@
 // The method registry (methods.hpp): every interpolation method of lib/, one line each.
 #include "orientcheck/accuracy/methods.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include <orient/fast_slerp.hpp>
@@ -54,10 +55,11 @@ std::vector<Method> make_registry() {
 
 }  // namespace
 
-const std::vector<Method>& methods() {
-  static const std::vector<Method> registry = make_registry();
-  return registry;
+std::vector<Method>& registry() {
+  static std::vector<Method> all = make_registry();
+  return all;
 }
+const std::vector<Method>& methods() { return registry(); }
 
 std::vector<const Method*> select_methods(const std::vector<std::string>& names, std::vector<std::string>& unknown) {
   std::vector<const Method*> out;

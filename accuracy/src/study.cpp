@@ -198,7 +198,7 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
         // a central difference with h = 2^-20: truncation h^2/6 phi''' ~ 1e-13 and rounding
         // eps_ld/h ~ 5e-14 absolute, i.e. 5e-14/alpha relative: measured only for alpha >= 1e-3
         // rad, where that noise is below 5e-11 (documented in accuracy/README.md).
-        if (alpha >= velocity_min_alpha) {
+        if (alpha >= velocity_min_alpha && twin) {
           const LD h = std::ldexp(LD(1), -20);
           const LD t0 = std::max(LD(0), lt - h), t1 = std::min(LD(1), lt + h);
           const Q<LD> np = orient::normalized(lp);

@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "backend.hpp"
 #include "registry.hpp"
@@ -24,6 +25,10 @@ struct BackendCatalogue {
   std::string precision;  // "float", "double", "long double"
   std::map<std::string, std::string> library_functions;  // capability → library function(s)
   std::function<Registry()> make;  // the whole catalogue for this backend
+  /// The library's interpolation methods in its scalar type (one of the two is set when the
+  /// library has interpolators): the accuracy engine measures them like orient's own.
+  std::function<std::vector<Interpolator<float>>()> float_interpolators;
+  std::function<std::vector<Interpolator<double>>()> double_interpolators;
 };
 
 template <class T>

@@ -30,7 +30,8 @@ struct Method {
   bool normalizes = true;   // returns unit quaternions (else the angle error is taken after normalization)
   bool exact_slerp = false; // claims exact slerp: no approximation error in exact arithmetic
   bool shortest_path = true;
-  Interp<float> in_float;
+  bool library = false;     // a third-party library's method (only in the precision(s) it has; no twins)
+  Interp<float> in_float;   // empty when the method does not exist in float
   Interp<double> in_double;
   Interp<long double> in_long_double;
   Interp<Mp> in_mp;
@@ -62,8 +63,10 @@ void add(std::vector<Method>& registry, std::string name, std::string functions,
   registry.push_back(std::move(m));
 }
 
-/// Every interpolation method of lib/ (src/methods.cpp).
+/// Every interpolation method of lib/ (src/methods.cpp), then whatever was appended with
+/// registry() (the command line appends the library adapters' slerps before it selects).
 const std::vector<Method>& methods();
+std::vector<Method>& registry();
 
 /// The methods whose names match the comma-separated list (exact names, or a prefix ending in
 /// '*'); "all" or empty selects every method. Unknown names are returned in `unknown`.
