@@ -23,6 +23,7 @@
 
 #include "orientcheck/accuracy/drift.hpp"
 #include "orientcheck/accuracy/methods.hpp"
+#include "orientcheck/accuracy/reference.hpp"
 #include "orientcheck/accuracy/stats.hpp"
 #include "orientcheck/accuracy/study.hpp"
 #include "orientcheck/backend_list.hpp"
@@ -40,6 +41,7 @@ struct AccuracyOptions {
   std::vector<std::string> precisions{"float", "double"};
   std::vector<std::string> studies{"approximation", "rounding", "search", "drift"};
   int drift_steps = 1000000;
+  bool benchmark = false;
   std::uint64_t samples = 100000;
   std::uint64_t seed = 20261213;
   int threads = 0;  // 0: every core
@@ -297,6 +299,64 @@ json run_drift_configs(const AccuracyOptions& o) {
   return out;
 }
 
+/// The error of one sample against a given reference quaternion, as the rounding study does it.
+template <class R, class T>
+double angle_error_against(const orient::Quat<R>& ref, const orient::Quat<T>& r) {
+  const orient::Quat<R> lr{R(r.w), R(r.x), R(r.y), R(r.z)};
+  const R n = orient::norm(lr);
+  if (!(n > 0)) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(orient::angle_between(orient::normalized(ref), orient::Quat<R>(lr / n)));
+}
+
+/// --benchmark: the rounding study's core loop (method + reference + angle error) both ways at
+/// equal sample count, one thread each: with the cheap long double reference the engine uses,
+/// and with an all-MPFR reference (reference.hpp's slerp_reference_mpfr, 133 bits). Prints
+/// checked samples per second, the ratio, and both maxima (they must agree to 3 digits).
+template <class T>
+void benchmark_one(const acc::Method& m, std::uint64_t samples, std::uint64_t seed) {
+  const auto& f = m.in<T>();
+  double max_cheap = 0, max_mpfr = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t i = 0; i < samples; ++i) {
+    const auto s = acc::make_sample<T>(seed, i);
+    max_cheap = std::max(max_cheap, acc::angle_error_at<T>(f, s.p, s.q, s.t));
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  for (std::uint64_t i = 0; i < samples; ++i) {
+    const auto s = acc::make_sample<T>(seed, i);
+    const auto r = f(s.p, s.q, s.t);
+    const auto ps = acc::slerp_reference_mpfr<40>(s.p, s.q, s.t, orient::Path::shortest);
+    double e = angle_error_against(ps.value, r);
+    // The same tie zone as the engine (study.hpp): either arc within |p.q| <= 4 eps_T.
+    const double d = static_cast<double>(orient::dot(s.p, s.q)) /
+                     (static_cast<double>(orient::norm(s.p)) * static_cast<double>(orient::norm(s.q)));
+    if (std::fabs(d) <= 8 * static_cast<double>(std::numeric_limits<T>::epsilon())) {
+      const orient::Quat<T> far_end = ps.flipped ? s.q : orient::Quat<T>(-s.q);
+      e = std::min(e, angle_error_against(acc::slerp_reference_mpfr<40>(s.p, far_end, s.t, orient::Path::as_given).value, r));
+    }
+    max_mpfr = std::max(max_mpfr, e);
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  const double cheap = static_cast<double>(samples) / std::chrono::duration<double>(t1 - t0).count();
+  const double mpfr = static_cast<double>(samples) / std::chrono::duration<double>(t2 - t1).count();
+  std::cout << fmt::format("{:<16} {:<6} {:>12.0f} {:>12.0f} {:>8.0f}x   {:.3e}  {:.3e}\n", m.name,
+                           std::is_same_v<T, float> ? "float" : "double", cheap, mpfr, cheap / mpfr, max_cheap, max_mpfr);
+}
+
+int run_benchmark(const AccuracyOptions& o, const std::vector<const acc::Method*>& chosen) {
+  std::cout << "benchmark: " << o.samples << " samples per method and precision, seed " << o.seed
+            << ", one thread each; samples/s with the long double reference (engine) and with an all-MPFR "
+               "(133-bit) reference\n";
+  std::cout << fmt::format("{:<16} {:<6} {:>12} {:>12} {:>9}   {:<10}  {:<10}\n", "method", "type", "engine/s", "mpfr/s",
+                           "ratio", "max (eng)", "max (mpfr)");
+  for (const acc::Method* m : chosen)
+    for (const auto& p : o.precisions) {
+      if (p == "float" && m->in_float) benchmark_one<float>(*m, o.samples, o.seed);
+      if (p == "double" && m->in_double) benchmark_one<double>(*m, o.samples, o.seed);
+    }
+  return 0;
+}
+
 /// The library adapters' interpolation methods (properties/backends/), as "<library>.<method>"
 /// in the library's own precision; measured by the rounding and search studies (they claim
 /// slerp or are the library's own formula: there is no exact-arithmetic twin to scan).
@@ -356,6 +416,7 @@ int run_accuracy(const AccuracyOptions& o) {
     std::cerr << "orientcheck accuracy: --shard must be i/N with 0 <= i < N, got '" << o.shard << "'\n";
     return 2;
   }
+  if (o.benchmark) return run_benchmark(o, chosen);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const bool tty = isatty(2) != 0;
   json results = json::array();
@@ -498,6 +559,8 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   sub->add_option("--drift-steps", o->drift_steps, "Largest N of the drift study")->capture_default_str()->check(CLI::Range(1, 100000000));
   sub->add_option("--json", o->json_path, "JSON output file (default: stdout)");
   sub->add_option("--csv", o->csv_path, "CSV output file");
+  sub->add_flag("--benchmark", o->benchmark,
+                "Time the rounding study's loop with the engine's long double reference and with an all-MPFR one");
   auto list = std::make_shared<bool>(false);
   sub->add_flag("--list-methods", *list, "List the methods and exit");
   auto files = std::make_shared<std::vector<std::string>>();

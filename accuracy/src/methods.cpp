@@ -6,6 +6,7 @@
 
 #include <orient/fast_slerp.hpp>
 #include <orient/interpolate.hpp>
+#include <orient/polyslerp.hpp>
 
 namespace orientcheck::accuracy {
 namespace {
@@ -46,6 +47,11 @@ std::vector<Method> make_registry() {
   add(r, "kapoulkine_k0_notebook", "orient::slerp_kapoulkine_k0<notebook>", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_kapoulkine_k0<KapoulkineCoefficients::notebook>(p, q, t); });
   add(r, "kapoulkine_k1_notebook", "orient::slerp_kapoulkine_k1<notebook>", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_kapoulkine_k1<KapoulkineCoefficients::notebook>(p, q, t); });
   add(r, "kapoulkine_k2_notebook", "orient::slerp_kapoulkine_k2<notebook>", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_kapoulkine_k2<KapoulkineCoefficients::notebook>(p, q, t); });
+  add(r, "polyslerp_1", "orient::slerp_polyslerp<1> (fitted by orientcheck-fit)", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_polyslerp<1>(p, q, t); });
+  add(r, "polyslerp_2", "orient::slerp_polyslerp<2> (fitted by orientcheck-fit)", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_polyslerp<2>(p, q, t); });
+  add(r, "polyslerp_3", "orient::slerp_polyslerp<3> (fitted by orientcheck-fit)", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_polyslerp<3>(p, q, t); });
+  add(r, "polyslerp_4", "orient::slerp_polyslerp<4> (fitted by orientcheck-fit)", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_polyslerp<4>(p, q, t); });
+  add(r, "polyslerp_5", "orient::slerp_polyslerp<5> (fitted by orientcheck-fit)", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_polyslerp<5>(p, q, t); });
   add_eberly(r, std::make_integer_sequence<int, 16>{});
   add_eberly_restricted(r, std::make_integer_sequence<int, 12>{});
   add(r, "slide46_literal", "orient::slerp_slide46_literal (the seed's slide 46 as transcribed: known defective)", true, false, [](const auto& p, const auto& q, const auto& t) { return orient::slerp_slide46_literal(p, q, t); });

@@ -30,24 +30,6 @@ std::uint64_t splitmix(std::uint64_t& s) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
 }
-/// Uniform in [0, 1) with 64 random bits (long double has a 64-bit significand).
-LD uniform(std::uint64_t& s) { return std::ldexp(static_cast<LD>(splitmix(s)), -64); }
-
-/// Uniform rotation (Shoemake's subgroup algorithm), in long double.
-Q<LD> uniform_rotation(std::uint64_t& s) {
-  const LD u1 = uniform(s), u2 = uniform(s), u3 = uniform(s);
-  const LD two_pi = 6.283185307179586476925286766559005768L;
-  const LD a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return {a * std::sin(two_pi * u2), a * std::cos(two_pi * u2), b * std::sin(two_pi * u3), b * std::cos(two_pi * u3)};
-}
-/// A uniform unit axis.
-orient::Vec3<LD> uniform_axis(std::uint64_t& s) {
-  const LD z = 2 * uniform(s) - 1, phi = 6.283185307179586476925286766559005768L * uniform(s);
-  const LD r = std::sqrt(std::max(LD(0), 1 - z * z));
-  return {r * std::cos(phi), r * std::sin(phi), z};
-}
-LD log_uniform(std::uint64_t& s, LD lo, LD hi) { return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uniform(s)); }
-
 template <class T>
 Q<T> round_to(const Q<LD>& q) {
   return {static_cast<T>(q.w), static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z)};
@@ -78,36 +60,54 @@ LD angle_to(const Q<LD>& a, const Q<LD>& b) { return orient::angle_between(orien
 
 }  // namespace
 
+// The samples are generated in double: the inputs a method gets are the rounded values
+// themselves (the reference starts from them exactly), so the generator only has to get the
+// distribution right, not the digits — and double's libm is 5x cheaper than long double's, which
+// matters when the reference is as cheap as it is here (see --benchmark).
+namespace {
+double uniform_d(std::uint64_t& s) { return std::ldexp(static_cast<double>(splitmix(s) >> 11), -53); }
+Q<double> uniform_rotation_d(std::uint64_t& s) {
+  const double u1 = uniform_d(s), u2 = uniform_d(s), u3 = uniform_d(s);
+  const double two_pi = 6.283185307179586;
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return {a * std::sin(two_pi * u2), a * std::cos(two_pi * u2), b * std::sin(two_pi * u3), b * std::cos(two_pi * u3)};
+}
+double log_uniform_d(std::uint64_t& s, double lo, double hi) {
+  return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uniform_d(s));
+}
+}  // namespace
+
 template <class T>
 Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
   std::uint64_t s = seed ^ (0x632be59bd9b4e019ULL * (index + 1));
   splitmix(s);
   Sample<T> out;
   out.stratum = static_cast<int>(index % strata);
-  const Q<LD> p = uniform_rotation(s);
-  Q<LD> q;
-  const LD pi = 3.141592653589793238462643383279502884L;
-  LD alpha = 0;
+  const Q<double> p = uniform_rotation_d(s);
+  Q<double> q;
+  const double pi = 3.141592653589793;
+  double alpha = 0;
   switch (out.stratum) {
-    case 0: q = uniform_rotation(s); break;
-    case 1: alpha = log_uniform(s, 1e-9L, 0.1L); break;
-    case 2: alpha = pi - log_uniform(s, 1e-9L, 0.1L); break;
-    case 3: alpha = log_uniform(s, 1e-9L, 0.1L); break;
-    default: alpha = pi * (1 - uniform(s)); break;
+    case 0: q = uniform_rotation_d(s); break;
+    case 1: alpha = log_uniform_d(s, 1e-9, 0.1); break;
+    case 2: alpha = pi - log_uniform_d(s, 1e-9, 0.1); break;
+    case 3: alpha = log_uniform_d(s, 1e-9, 0.1); break;
+    default: alpha = pi * (1 - uniform_d(s)); break;
   }
   if (out.stratum != 0) {
-    const Q<LD> r = orient::quat_from_axis_angle(uniform_axis(s), alpha);
+    const double z = 2 * uniform_d(s) - 1, phi = 6.283185307179586 * uniform_d(s);
+    const double rr = std::sqrt(std::max(0.0, 1 - z * z));
+    const double c = std::cos(alpha / 2), sn = std::sin(alpha / 2);
+    const Q<double> r{c, sn * rr * std::cos(phi), sn * rr * std::sin(phi), sn * z};
     q = p * r;
     if (out.stratum == 3) q = -q;  // the same rotation, on the far side of the 4D sphere
   }
-  out.p = round_to<T>(p);
-  out.q = round_to<T>(q);
-  out.t = static_cast<T>(uniform(s));
+  out.p = Q<T>{static_cast<T>(p.w), static_cast<T>(p.x), static_cast<T>(p.y), static_cast<T>(p.z)};
+  out.q = Q<T>{static_cast<T>(q.w), static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z)};
+  out.t = static_cast<T>(uniform_d(s));
   return out;
 }
 
-/// Re-evaluate the angle error of the worst sample in MPFI (certify.hpp, 134 bits) and store
-/// the enclosure in r: the reported maximum is then certified, not only computed.
 template <class T>
 void certify_maximum(const Interp<T>& f, std::uint64_t seed, StudyResult& r) {
   const Statistic& a = r.metrics.angle;
@@ -241,7 +241,6 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
   return out;
 }
 
-/// The angle error of f at (p, q, t) against the reference of run_rounding (tie zone included).
 template <class T>
 double angle_error_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T& t) {
   const Q<T> r = f(p, q, t);
@@ -334,6 +333,8 @@ StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchCon
   return out;
 }
 
+template double angle_error_at<float>(const Interp<float>&, const Q<float>&, const Q<float>&, const float&);
+template double angle_error_at<double>(const Interp<double>&, const Q<double>&, const Q<double>&, const double&);
 template StudyResult run_search<float>(const Method&, const RoundingConfig&, const SearchConfig&);
 template StudyResult run_search<double>(const Method&, const RoundingConfig&, const SearchConfig&);
 template std::vector<StudyResult> run_rounding<float>(const Method&, const RoundingConfig&);

@@ -91,6 +91,11 @@ struct SearchConfig {
 template <class T>
 StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchConfig& s);
 
+/// The angle error of f at (p, q, t) against the rounding study's reference (the long double
+/// short-arc slerp, either arc in the tie zone |p.q| <= 4 eps_T); +inf for a NaN or zero result.
+template <class T>
+double angle_error_at(const Interp<T>& f, const orient::Quat<T>& p, const orient::Quat<T>& q, const T& t);
+
 /// The sample of the rounding study with index i: p, q, t in T (exactly what the method gets).
 template <class T>
 struct Sample {
