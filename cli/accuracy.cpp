@@ -1,6 +1,7 @@
 // cli/accuracy.cpp — `orientcheck accuracy` and `orientcheck accuracy merge` (accuracy/README.md
 // documents the metrics and the JSON schema).
 #include "accuracy.hpp"
+#include "write_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -210,29 +211,6 @@ json provenance(const AccuracyOptions& o) {
           {"date", today()}};
 }
 
-bool write_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::cerr << "orientcheck accuracy: cannot write " << tmp << "\n";
-      fs::remove(tmp, ec);
-      return false;
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::cerr << "orientcheck accuracy: cannot rename " << tmp << " to " << path << ": " << ec.message() << "\n";
-    fs::remove(tmp, ec);
-    return false;
-  }
-  return true;
-}
 
 std::string csv_of(const json& results) {
   std::string s =
@@ -257,8 +235,8 @@ std::string csv_of(const json& results) {
 int emit(const AccuracyOptions& o, const json& doc) {
   const std::string text = doc.dump(1) + "\n";
   if (o.json_path.empty() || o.json_path == "-") std::cout << text;
-  else if (!write_atomically(o.json_path, text)) return 2;
-  if (!o.csv_path.empty() && !write_atomically(o.csv_path, csv_of(doc["results"]))) return 2;
+  else if (!write_atomically(o.json_path, text, "orientcheck accuracy")) return 2;
+  if (!o.csv_path.empty() && !write_atomically(o.csv_path, csv_of(doc["results"]), "orientcheck accuracy")) return 2;
   return 0;
 }
 

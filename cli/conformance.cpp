@@ -8,6 +8,7 @@
 // orient's answer computed in MPFR; the worst call is the failure's error. Failures are then
 // grouped into findings (library × function × kind of error) and ranked by severity.
 #include "conformance.hpp"
+#include "write_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -299,35 +300,6 @@ std::string md_escape(const std::string& s) {
   return out;
 }
 
-bool write_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      std::cerr << "orientcheck conformance: cannot write " << tmp << "\n";
-      return false;
-    }
-    out << content;
-    out.flush();
-    if (!out) {
-      std::cerr << "orientcheck conformance: write failed for " << tmp << " (disk full?)\n";
-      out.close();
-      fs::remove(tmp, ec);
-      return false;
-    }
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::cerr << "orientcheck conformance: cannot rename " << tmp << " to " << path << ": " << ec.message() << "\n";
-    fs::remove(tmp, ec);
-    return false;
-  }
-  return true;
-}
 
 json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends, const std::vector<Result>& results,
                const std::vector<Finding>& findings) {
@@ -581,9 +553,9 @@ int run_conformance(const ConformanceOptions& o) {
   const std::vector<Finding> findings = findings_of(results);
   const std::string json_path = o.json_path.empty() ? o.out_dir + "/conformance.json" : o.json_path;
   const std::string md_path = o.markdown_path.empty() ? o.out_dir + "/conformance.md" : o.markdown_path;
-  if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings).dump(1) + "\n"))
+  if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings).dump(1) + "\n", "orientcheck conformance"))
     return 2;
-  if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings))) return 2;
+  if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings), "orientcheck conformance")) return 2;
   std::cerr << findings.size() << " findings in third-party libraries";
   if (json_path != "-") std::cerr << "; wrote " << json_path;
   if (md_path != "-") std::cerr << " and " << md_path;

@@ -108,6 +108,27 @@ Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
   return out;
 }
 
+/// The reference of the rounding study for the result r of a method at (p, q, t): exact slerp
+/// of the normalized inputs along the short arc, from the T inputs directly (reference.hpp: long
+/// double, componentwise error <= (24 + 23 t) 2^-64, i.e. <= 2.6e-18, measured <= 4 2^-64; the
+/// short-arc sign decided exactly). Within a tie zone |p.q| <= 4 eps_T (rotations within a few
+/// ulps of 180 degrees) the short arc is not determined by the inputs — their own rounding
+/// (eps_T/2 per component) can flip the sign of the dot — so a method may take either arc there:
+/// the reference is then the one of the two arcs nearer to r.
+template <class T>
+Q<LD> nearer_reference(const Q<T>& p, const Q<T>& q, const T& t, const Q<T>& r) {
+  const Q<LD> ref = slerp_reference(p, q, t, orient::Path::shortest).value;
+  if (!finite(r) || !(orient::norm(lift(r)) > 0)) return ref;
+  const LD d = orient::dot(orient::normalized(lift(p)), orient::normalized(lift(q)));
+  if (!(std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon()))) return ref;
+  const Q<T> far_end = d < 0 ? q : Q<T>(-q);  // the arc the short-path rule did not take
+  const Q<LD> other = slerp_reference(p, far_end, t, orient::Path::as_given).value;
+  return angle_to(other, lift(r)) < angle_to(ref, lift(r)) ? other : ref;
+}
+
+/// Re-evaluate the angle error of the worst sample in MPFI (certify.hpp, 134 bits) and store
+/// the enclosure in r: the reported maximum is then certified, not only computed (with the
+/// same tie zone as nearer_reference).
 template <class T>
 void certify_maximum(const Interp<T>& f, std::uint64_t seed, StudyResult& r) {
   const Statistic& a = r.metrics.angle;
@@ -146,22 +167,7 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
       const Q<LD> lp = lift(s.p), lq = lift(s.q);
       const LD lt = static_cast<LD>(s.t);
       const Q<T> r = f(s.p, s.q, s.t);
-      // The reference: exact slerp of the normalized inputs along the short arc, from the T
-      // inputs directly (reference.hpp: long double, componentwise error <= (24 + 23 t) 2^-64,
-      // i.e. <= 2.6e-18, measured <= 4 2^-64; the short-arc sign decided exactly). Within a tie
-      // zone |p.q| <= 4 eps_T (rotations within a few ulps of 180 degrees) the short arc is not
-      // determined by the inputs — their own rounding (eps_T/2 per component) can flip the sign
-      // of the dot — so a method may take either arc there: the reference is then the one of
-      // the two arcs nearer to the result.
-      Q<LD> ref = slerp_reference(s.p, s.q, s.t, orient::Path::shortest).value;
-      if (finite(r) && orient::norm(lift(r)) > 0) {
-        const LD d = orient::dot(orient::normalized(lp), orient::normalized(lq));
-        if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
-          const Q<T> far_end = d < 0 ? s.q : Q<T>(-s.q);  // the arc the short-path rule did not take
-          const Q<LD> other = slerp_reference(s.p, far_end, s.t, orient::Path::as_given).value;
-          if (angle_to(other, lift(r)) < angle_to(ref, lift(r))) ref = other;
-        }
-      }
+      const Q<LD> ref = nearer_reference(s.p, s.q, s.t, r);
       const auto describe = [&] { return "p = " + hex(s.p) + ", q = " + hex(s.q) + ", t = " + hex(s.t); };
       const LD alpha = angle_to(lp, lq);
       const bool le90 = alpha <= 1.570796326794896619231321691639751442L;
@@ -245,16 +251,9 @@ template <class T>
 double angle_error_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T& t) {
   const Q<T> r = f(p, q, t);
   if (!finite(r)) return std::numeric_limits<double>::infinity();
-  const Q<LD> lp = lift(p), lq = lift(q), lr = lift(r);
+  const Q<LD> lr = lift(r);
   if (!(orient::norm(lr) > 0)) return std::numeric_limits<double>::infinity();
-  const LD lt = static_cast<LD>(t);
-  (void)lt;
-  LD err = angle_to(slerp_reference(p, q, t, orient::Path::shortest).value, lr);
-  const LD d = orient::dot(orient::normalized(lp), orient::normalized(lq));
-  if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
-    const Q<T> far_end = d < 0 ? q : Q<T>(-q);
-    err = std::min(err, angle_to(slerp_reference(p, far_end, t, orient::Path::as_given).value, lr));
-  }
+  const LD err = angle_to(nearer_reference(p, q, t, r), lr);
   return static_cast<double>(err);
 }
 
