@@ -39,7 +39,8 @@ constexpr const char* schema_id = "orientcheck-accuracy/1";
 
 struct AccuracyOptions {
   std::vector<std::string> methods;  // empty: all
-  std::vector<std::string> precisions{"float", "double"};
+  std::vector<std::string> precisions{"float", "float+fma", "double"};  // float+fma dropped if the CPU has no FMA
+  bool precisions_given = false;
   std::vector<std::string> studies{"approximation", "rounding", "search", "drift"};
   int drift_steps = 1000000;
   bool benchmark = false;
@@ -127,15 +128,21 @@ json result_json(const acc::StudyResult& r) {
   j["worst_input"] = r.study != "approximation" ? m.angle.worst_input
                                              : "alpha = " + hex(r.refined_alpha) + ", t = " + hex(r.refined_t);
   if (r.study == "approximation") j["grid_angle_error_max"] = m.angle.max;
-  if (r.certified)
-    j["angle_error_max_certified"] = {{"lower", r.certified_lower},
-                                      {"upper", r.certified_upper},
-                                      {"width", r.certified_upper - r.certified_lower},
-                                      {"how", "MPFI enclosure (134 bits) of the worst sample's angle error"}};
+  if (r.certified) {
+    const std::string bits = std::to_string(acc::mpfr_bits<acc::reference_digits>());
+    j["angle_error_max_certified"] = {
+        {"lower", r.certified_lower},
+        {"upper", r.certified_upper},
+        {"width", r.certified_width},
+        {"how", r.study == "approximation" ? "MPFI enclosure (" + bits + " bits) of the formula's exact-arithmetic error at the refined (alpha, t)"
+                : r.study == "search"      ? "MPFI enclosure (" + bits + " bits) of the angle error at the worst input found"
+                                           : "MPFI enclosure (" + bits + " bits) of the worst sample's angle error"}};
+  }
   json state;
   for (int i = 0; i < 5; ++i) state[metric_names[i]] = stat_state(metric(m, i));
   if (r.study == "approximation") state["refined"] = {{"max", hex(r.refined_angle_max)}, {"alpha", hex(r.refined_alpha)}, {"t", hex(r.refined_t)}};
-  if (r.certified) state["certified"] = {{"lower", hex(r.certified_lower)}, {"upper", hex(r.certified_upper)}};
+  if (r.certified)
+    state["certified"] = {{"lower", hex(r.certified_lower)}, {"upper", hex(r.certified_upper)}, {"width", hex(r.certified_width)}};
   j["state"] = state;  // exact accumulators: what `orientcheck accuracy merge` adds up
   return j;
 }
@@ -160,6 +167,7 @@ acc::StudyResult result_from(const json& j) {
     r.certified = true;
     r.certified_lower = from_hex(j.at("state").at("certified").at("lower"));
     r.certified_upper = from_hex(j.at("state").at("certified").at("upper"));
+    r.certified_width = from_hex(j.at("state").at("certified").at("width"));
   }
   return r;
 }
@@ -200,11 +208,17 @@ json provenance(const AccuracyOptions& o) {
   return {{"command", canonical_command(o)},
           {"compiler", std::string("g++ ") + __VERSION__},
           {"flags", ORIENTCHECK_CXX_FLAGS},
-          {"fma_contraction", false},
+          {"fma_contraction", {{"float", false}, {"double", false},
+                               {"float+fma", acc::fma_supported() ? json(std::string("lib/'s methods compiled again with ") + acc::fma_flags())
+                                                                  : json("not measured: no FMA twins on this build or CPU")}}},
+          {"reference_digits", acc::reference_digits},
+          {"reference_bits", acc::mpfr_bits<acc::reference_digits>()},
           {"cpu", cpu_model()},
           {"libraries", {{"boost", BOOST_LIB_VERSION}, {"mpfr", MPFR_VERSION_STRING}}},
           {"reference", "rounding: exact slerp of the normalized inputs in long double (64-bit significand); "
-                        "approximation: long double scan, maxima refined in MPFR (133 bits)"},
+                        "approximation: long double scan, maxima refined in MPFR (" +
+                            std::to_string(acc::mpfr_bits<acc::reference_digits>()) + " bits) and enclosed in MPFI; every reported "
+                        "maximum certified by an MPFI enclosure"},
           {"seed", o.seed},
           {"samples", o.samples},
           {"shard", o.shard},
@@ -246,6 +260,7 @@ int emit(const AccuracyOptions& o, const json& doc) {
 json run_drift_configs(const AccuracyOptions& o) {
   json out = json::array();
   for (const std::string& prec : o.precisions) {
+    if (prec == "float+fma") continue;  // the drift study composes in orient's plain builds only
     for (const bool same : {true, false}) {
       for (const auto rep : {acc::Representation::quaternion, acc::Representation::matrix}) {
         for (const int k : {0, 1, 10, 100}) {
@@ -291,8 +306,8 @@ double angle_error_against(const orient::Quat<R>& ref, const orient::Quat<T>& r)
 /// and with an all-MPFR reference (reference.hpp's slerp_reference_mpfr, 133 bits). Prints
 /// checked samples per second, the ratio, and both maxima (they must agree to 3 digits).
 template <class T>
-void benchmark_one(const acc::Method& m, std::uint64_t samples, std::uint64_t seed) {
-  const auto& f = m.in<T>();
+void benchmark_one(const acc::Method& m, const acc::Interp<T>& f, const std::string& label, std::uint64_t samples,
+                   std::uint64_t seed) {
   double max_cheap = 0, max_mpfr = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::uint64_t i = 0; i < samples; ++i) {
@@ -303,34 +318,35 @@ void benchmark_one(const acc::Method& m, std::uint64_t samples, std::uint64_t se
   for (std::uint64_t i = 0; i < samples; ++i) {
     const auto s = acc::make_sample<T>(seed, i);
     const auto r = f(s.p, s.q, s.t);
-    const auto ps = acc::slerp_reference_mpfr<40>(s.p, s.q, s.t, orient::Path::shortest);
+    const auto ps = acc::slerp_reference_mpfr<acc::reference_digits>(s.p, s.q, s.t, orient::Path::shortest);
     double e = angle_error_against(ps.value, r);
     // The same tie zone as the engine (study.hpp): either arc within |p.q| <= 4 eps_T.
     const double d = static_cast<double>(orient::dot(s.p, s.q)) /
                      (static_cast<double>(orient::norm(s.p)) * static_cast<double>(orient::norm(s.q)));
     if (std::fabs(d) <= 8 * static_cast<double>(std::numeric_limits<T>::epsilon())) {
       const orient::Quat<T> far_end = ps.flipped ? s.q : orient::Quat<T>(-s.q);
-      e = std::min(e, angle_error_against(acc::slerp_reference_mpfr<40>(s.p, far_end, s.t, orient::Path::as_given).value, r));
+      e = std::min(e, angle_error_against(acc::slerp_reference_mpfr<acc::reference_digits>(s.p, far_end, s.t, orient::Path::as_given).value, r));
     }
     max_mpfr = std::max(max_mpfr, e);
   }
   const auto t2 = std::chrono::steady_clock::now();
   const double cheap = static_cast<double>(samples) / std::chrono::duration<double>(t1 - t0).count();
   const double mpfr = static_cast<double>(samples) / std::chrono::duration<double>(t2 - t1).count();
-  std::cout << fmt::format("{:<16} {:<6} {:>12.0f} {:>12.0f} {:>8.0f}x   {:.3e}  {:.3e}\n", m.name,
-                           std::is_same_v<T, float> ? "float" : "double", cheap, mpfr, cheap / mpfr, max_cheap, max_mpfr);
+  std::cout << fmt::format("{:<16} {:<9} {:>12.0f} {:>12.0f} {:>8.0f}x   {:.3e}  {:.3e}\n", m.name, label, cheap, mpfr,
+                           cheap / mpfr, max_cheap, max_mpfr);
 }
 
 int run_benchmark(const AccuracyOptions& o, const std::vector<const acc::Method*>& chosen) {
   std::cout << "benchmark: " << o.samples << " samples per method and precision, seed " << o.seed
             << ", one thread each; samples/s with the long double reference (engine) and with an all-MPFR "
-               "(133-bit) reference\n";
-  std::cout << fmt::format("{:<16} {:<6} {:>12} {:>12} {:>9}   {:<10}  {:<10}\n", "method", "type", "engine/s", "mpfr/s",
+               "(" << acc::mpfr_bits<acc::reference_digits>() << "-bit) reference\n";
+  std::cout << fmt::format("{:<16} {:<9} {:>12} {:>12} {:>9}   {:<10}  {:<10}\n", "method", "type", "engine/s", "mpfr/s",
                            "ratio", "max (eng)", "max (mpfr)");
   for (const acc::Method* m : chosen)
     for (const auto& p : o.precisions) {
-      if (p == "float" && m->in_float) benchmark_one<float>(*m, o.samples, o.seed);
-      if (p == "double" && m->in_double) benchmark_one<double>(*m, o.samples, o.seed);
+      if (p == "float" && m->in_float) benchmark_one<float>(*m, m->in_float, p, o.samples, o.seed);
+      if (p == "float+fma" && m->in_float_fma) benchmark_one<float>(*m, m->in_float_fma, p, o.samples, o.seed);
+      if (p == "double" && m->in_double) benchmark_one<double>(*m, m->in_double, p, o.samples, o.seed);
     }
   return 0;
 }
@@ -372,7 +388,34 @@ void add_library_methods() {
   }
 }
 
-int run_accuracy(const AccuracyOptions& o) {
+/// The progress bar on stderr (only when stderr is a terminal): a bar, the step, what runs and
+/// the time left, extrapolated from the steps done (steps differ in cost: a rough guide).
+class Progress {
+ public:
+  Progress(std::size_t steps, bool tty) : steps_(std::max<std::size_t>(steps, 1)), tty_(tty), start_(std::chrono::steady_clock::now()) {}
+  void next(const std::string& what) {
+    if (!tty_) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double frac = static_cast<double>(done_) / static_cast<double>(steps_);
+    constexpr int width = 24;
+    const int filled = static_cast<int>(frac * width);
+    const std::string eta = done_ == 0 ? "" : fmt::format(" ~{:.0f}s left", elapsed / frac - elapsed);
+    std::cerr << fmt::format("\r[{}{}] {:>3}/{} {:<36.36}{:<14}", std::string(static_cast<std::size_t>(filled), '#'),
+                             std::string(static_cast<std::size_t>(width - filled), '.'), done_ + 1, steps_, what, eta)
+              << std::flush;
+    ++done_;
+  }
+  ~Progress() {
+    if (tty_) std::cerr << "\r" << std::string(90, ' ') << "\r" << std::flush;
+  }
+
+ private:
+  std::size_t steps_, done_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+int run_accuracy(AccuracyOptions o) {
   std::vector<std::string> unknown;
   const auto chosen = acc::select_methods(o.methods, unknown);
   if (!unknown.empty()) {
@@ -380,10 +423,18 @@ int run_accuracy(const AccuracyOptions& o) {
     return 2;
   }
   for (const auto& p : o.precisions)
-    if (p != "float" && p != "double") {
-      std::cerr << "orientcheck accuracy: unknown precision '" << p << "' (float, double)\n";
+    if (p != "float" && p != "double" && p != "float+fma") {
+      std::cerr << "orientcheck accuracy: unknown precision '" << p << "' (float, float+fma, double)\n";
       return 2;
     }
+  if (!acc::fma_supported()) {
+    const auto fma = std::find(o.precisions.begin(), o.precisions.end(), "float+fma");
+    if (fma != o.precisions.end() && o.precisions_given) {
+      std::cerr << "orientcheck accuracy: float+fma needs the FMA twins, which this build or CPU does not have\n";
+      return 2;
+    }
+    if (fma != o.precisions.end()) o.precisions.erase(fma);
+  }
   for (const auto& s : o.studies)
     if (s != "approximation" && s != "rounding" && s != "search" && s != "drift") {
       std::cerr << "orientcheck accuracy: unknown study '" << s << "' (approximation, rounding, search, drift)\n";
@@ -396,23 +447,21 @@ int run_accuracy(const AccuracyOptions& o) {
   }
   if (o.benchmark) return run_benchmark(o, chosen);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const bool tty = isatty(2) != 0;
   json results = json::array();
-  const std::size_t steps = chosen.size() * (o.studies.size());
-  std::size_t step = 0;
-  const auto progress = [&](const std::string& what) {
-    ++step;
-    if (tty) std::cerr << fmt::format("\r[{:>3}%] {:<40}", 100 * step / std::max<std::size_t>(steps, 1), what) << std::flush;
+  Progress progress(chosen.size() * o.studies.size(), isatty(2) != 0);
+  // The function a precision label measures (empty: the method does not exist there).
+  const auto has = [](const acc::Method& m, const std::string& p) {
+    return p == "float" ? static_cast<bool>(m.in_float) : p == "float+fma" ? static_cast<bool>(m.in_float_fma) : static_cast<bool>(m.in_double);
   };
   json drift = json::array();
   for (const std::string& study : o.studies) {
     if (study == "drift") {
-      progress("drift");
+      progress.next("drift");
       if (shard == 0) drift = run_drift_configs(o);
       continue;
     }
     for (const acc::Method* m : chosen) {
-      progress(study + " " + m->name);
+      progress.next(study + " " + m->name);
       if (study == "approximation" && !m->in_long_double) continue;  // a library method: no exact twin
       if (study == "approximation") {
         if (shard != 0) continue;  // the grid study is not sharded: shard 0 computes it
@@ -428,8 +477,9 @@ int run_accuracy(const AccuracyOptions& o) {
         c.seed = o.seed;
         acc::SearchConfig sc;
         for (const auto& p : o.precisions) {
-          if ((p == "float" && !m->in_float) || (p == "double" && !m->in_double)) continue;
-          results.push_back(result_json(p == "float" ? acc::run_search<float>(*m, c, sc) : acc::run_search<double>(*m, c, sc)));
+          if (!has(*m, p)) continue;
+          c.fma = p == "float+fma";
+          results.push_back(result_json(p == "double" ? acc::run_search<double>(*m, c, sc) : acc::run_search<float>(*m, c, sc)));
         }
       } else {
         acc::RoundingConfig c;
@@ -439,14 +489,14 @@ int run_accuracy(const AccuracyOptions& o) {
         c.shard = shard;
         c.shards = shards;
         for (const auto& p : o.precisions) {
-          if ((p == "float" && !m->in_float) || (p == "double" && !m->in_double)) continue;
-          const auto rs = p == "float" ? acc::run_rounding<float>(*m, c) : acc::run_rounding<double>(*m, c);
+          if (!has(*m, p)) continue;
+          c.fma = p == "float+fma";
+          const auto rs = p == "double" ? acc::run_rounding<double>(*m, c) : acc::run_rounding<float>(*m, c);
           for (const auto& r : rs) results.push_back(result_json(r));
         }
       }
     }
   }
-  if (tty) std::cerr << "\n";
   json doc;
   doc["schema"] = schema_id;
   doc["provenance"] = provenance(o);
@@ -492,6 +542,7 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
             it->second.certified = true;
             it->second.certified_lower = x.certified_lower;
             it->second.certified_upper = x.certified_upper;
+            it->second.certified_width = x.certified_width;
           }
           if (x.refined_angle_max > it->second.refined_angle_max) {
             it->second.refined_angle_max = x.refined_angle_max;
@@ -521,7 +572,10 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<AccuracyOptions>();
   CLI::App* sub = app.add_subcommand("accuracy", "Measure interpolation methods against high-precision references");
   sub->add_option("--methods", o->methods, "Methods (comma-separated; 'prefix*'; default all)")->delimiter(',');
-  sub->add_option("--precision", o->precisions, "float, double (rounding study)")->delimiter(',')->capture_default_str();
+  sub->add_option("--precision", o->precisions, "float, float+fma (lib/'s methods compiled with FMA contraction), double")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->precisions_given = true; });
   sub->add_option("--study", o->studies, "approximation, rounding, search, drift")->delimiter(',')->capture_default_str();
   sub->add_option("--samples", o->samples, "Samples per method and precision (rounding study)")
       ->capture_default_str()

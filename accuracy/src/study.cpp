@@ -9,6 +9,11 @@
 #include <cstdio>
 #include <limits>
 #include <thread>
+#include <optional>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <orient/axis_angle.hpp>
 #include <orient/interpolate.hpp>
@@ -126,23 +131,20 @@ Q<LD> nearer_reference(const Q<T>& p, const Q<T>& q, const T& t, const Q<T>& r) 
   return angle_to(other, lift(r)) < angle_to(ref, lift(r)) ? other : ref;
 }
 
-/// Re-evaluate the angle error of the worst sample in MPFI (certify.hpp, 134 bits) and store
+/// Re-evaluate the angle error of f at (p, q, t) in MPFI (certify.hpp, precision.hpp) and store
 /// the enclosure in r: the reported maximum is then certified, not only computed (with the
 /// same tie zone as nearer_reference).
 template <class T>
-void certify_maximum(const Interp<T>& f, std::uint64_t seed, StudyResult& r) {
-  const Statistic& a = r.metrics.angle;
-  if (a.worst_index == std::numeric_limits<std::uint64_t>::max() || !std::isfinite(a.max)) return;
-  const Sample<T> s = make_sample<T>(seed, a.worst_index);
-  const Q<T> res = f(s.p, s.q, s.t);
-  Certificate<40> c = certify<40>(s.p, s.q, s.t, res, orient::Path::shortest);
+void certify_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T& t, StudyResult& r) {
+  const Q<T> res = f(p, q, t);
+  Certificate<reference_digits> c = certify<reference_digits>(p, q, t, res, orient::Path::shortest);
   if (!c.valid) return;
   Bounds b = bounds(c.angle);
   // In the tie zone the nearer of the two arcs is the reference (see run_rounding).
-  const LD d = orient::dot(orient::normalized(lift(s.p)), orient::normalized(lift(s.q)));
+  const LD d = orient::dot(orient::normalized(lift(p)), orient::normalized(lift(q)));
   if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
-    const Q<T> far_end = d < 0 ? s.q : Q<T>(-s.q);
-    Certificate<40> o = certify<40>(s.p, far_end, s.t, res, orient::Path::as_given);
+    const Q<T> far_end = d < 0 ? q : Q<T>(-q);
+    Certificate<reference_digits> o = certify<reference_digits>(p, far_end, t, res, orient::Path::as_given);
     if (o.valid) {
       const Bounds bo = bounds(o.angle);
       if (bo.upper < b.lower) b = bo;
@@ -151,11 +153,21 @@ void certify_maximum(const Interp<T>& f, std::uint64_t seed, StudyResult& r) {
   r.certified = true;
   r.certified_lower = b.lower;
   r.certified_upper = b.upper;
+  r.certified_width = b.width;
+}
+
+/// certify_at for the worst sample of a rounding run.
+template <class T>
+void certify_maximum(const Interp<T>& f, std::uint64_t seed, StudyResult& r) {
+  const Statistic& a = r.metrics.angle;
+  if (a.worst_index == std::numeric_limits<std::uint64_t>::max() || !std::isfinite(a.max)) return;
+  const Sample<T> s = make_sample<T>(seed, a.worst_index);
+  certify_at<T>(f, s.p, s.q, s.t, r);
 }
 
 template <class T>
 std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) {
-  const Interp<T>& f = m.in<T>();
+  const Interp<T>& f = measured<T>(m, c);
   const Interp<LD>& twin = m.in_long_double;
   const int threads = std::max(1, c.threads);
   std::vector<std::array<Metrics, 2>> per_thread(static_cast<std::size_t>(threads));
@@ -232,7 +244,7 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
   for (int range = 0; range < 2; ++range) {
     StudyResult r;
     r.method = m.name;
-    r.precision = std::is_same_v<T, float> ? "float" : "double";
+    r.precision = precision_label<T>(c);
     r.study = "rounding";
     r.range = range_names[range];
     r.bound = "sampled (lower bound)";
@@ -266,7 +278,7 @@ T step_ulps(T v, int k) {
 
 template <class T>
 StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchConfig& sc) {
-  const Interp<T>& f = m.in<T>();
+  const Interp<T>& f = measured<T>(m, c);
   // The worst starting samples: rank the rounding study's samples by angle error.
   std::vector<std::pair<double, std::uint64_t>> ranked;
   for (std::uint64_t i = static_cast<std::uint64_t>(c.shard); i < c.samples; i += static_cast<std::uint64_t>(c.shards)) {
@@ -277,12 +289,14 @@ StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchCon
   if (ranked.size() > static_cast<std::size_t>(sc.starts)) ranked.resize(static_cast<std::size_t>(sc.starts));
   StudyResult out;
   out.method = m.name;
-  out.precision = std::is_same_v<T, float> ? "float" : "double";
+  out.precision = precision_label<T>(c);
   out.study = "search";
   out.range = "full";
   out.bound = "targeted search (lower bound)";
   const double start_max = ranked.empty() ? 0 : ranked.front().first;
   std::uint64_t evaluations = 0;
+  std::array<T, 9> overall_best{};
+  double overall = -1;
   for (std::size_t k = 0; k < ranked.size(); ++k) {
     const Sample<T> s0 = make_sample<T>(c.seed, ranked[k].second);
     std::array<T, 9> x{s0.p.w, s0.p.x, s0.p.y, s0.p.z, s0.q.w, s0.q.x, s0.q.y, s0.q.z, s0.t};
@@ -323,6 +337,14 @@ StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchCon
       return "p = " + hex(Q<T>{x[0], x[1], x[2], x[3]}) + ", q = " + hex(Q<T>{x[4], x[5], x[6], x[7]}) + ", t = " + hex(x[8]);
     };
     out.metrics.angle.add(best, k, describe);
+    if (best > overall) {
+      overall = best;
+      overall_best = x;
+    }
+  }
+  if (overall >= 0 && std::isfinite(overall)) {
+    const auto& x = overall_best;
+    certify_at<T>(f, Q<T>{x[0], x[1], x[2], x[3]}, Q<T>{x[4], x[5], x[6], x[7]}, x[8], out);
   }
   out.samples = out.metrics.angle.count + out.metrics.angle.nan_count;  // the starts (evaluations are in `how`)
   out.how = std::to_string(evaluations) + " evaluations: hill-climb in ulp steps (1..256) of the 9 inputs from the " + std::to_string(ranked.size()) +
@@ -386,6 +408,86 @@ E golden_max(G g, E a, E b) {
   return gc > gd ? c : d;
 }
 
+/// Runs f() -> {lower, upper, width} in a child process and returns its result, or nothing if
+/// the child failed. Why a child: Boost 1.74 throws from a noexcept function when an interval
+/// comparison is ambiguous (mpfi.hpp:284-293, mpfi_float_imp::compare), which terminates the
+/// process; a method's formula evaluated in MPFI can branch on such a comparison. Called only
+/// when no other thread runs (after the grid's pool has joined).
+template <class F>
+std::optional<Bounds> in_child_process(F f) {
+  int fd[2];
+  if (pipe(fd) != 0) return std::nullopt;
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]);
+    close(fd[1]);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    close(fd[0]);
+    const int devnull = open("/dev/null", O_WRONLY);  // the abort message is expected noise
+    if (devnull >= 0) dup2(devnull, 2);
+    const Bounds b = f();
+    const bool ok = write(fd[1], &b, sizeof b) == static_cast<ssize_t>(sizeof b);
+    _exit(ok ? 0 : 1);
+  }
+  close(fd[1]);
+  Bounds b;
+  std::size_t got = 0;
+  while (got < sizeof b) {
+    const ssize_t n = read(fd[0], reinterpret_cast<char*>(&b) + got, sizeof b - got);
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (got != sizeof b || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return b;
+}
+
+/// The 3D angle between r/|r| and the unit e in MPFI without any interval comparison:
+/// 4·atan(min(X, Y)/max(X, Y)), X = |â − e|, Y = |â + e| (certify.hpp's formula and hull min/max).
+MpInterval interval_angle(const Q<MpInterval>& r, const Q<MpInterval>& e) {
+  using I = MpInterval;
+  const I n = sqrt(I(r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z));
+  const Q<I> a{I(r.w / n), I(r.x / n), I(r.y / n), I(r.z / n)};
+  const auto dist = [](const Q<I>& u, const Q<I>& v, int sign) {
+    const I dw = u.w + I(sign) * v.w, dx = u.x + I(sign) * v.x, dy = u.y + I(sign) * v.y, dz = u.z + I(sign) * v.z;
+    return I(sqrt(I(dw * dw + dx * dx + dy * dy + dz * dz)));
+  };
+  const I x = dist(a, e, -1), y = dist(a, e, 1);
+  return I(I(4) * atan(I(detail::iminmax(x, y, false) / detail::iminmax(x, y, true))));
+}
+
+/// The formula's exact-arithmetic error at the refined maximum, enclosed in MPFI: the method
+/// evaluated in interval arithmetic (its in_mpi twin) at the exact double point (alpha, t) — p
+/// the identity, q = (cos(alpha/2), 0, 0, sin(alpha/2)) as intervals — against the exact slerp
+/// (cos(t alpha/2), 0, 0, sin(t alpha/2)) as intervals. MPFI's inclusion property makes every
+/// operation an enclosure; the formula's branches are taken only on comparisons Boost can
+/// decide for the whole interval (an undecidable one aborts the child: no certificate). As a
+/// check, the MPFR value at the same point must lie inside the enclosure.
+void certify_refined(const Method& m, StudyResult& r) {
+  if (!m.in_mpi || !(r.refined_angle_max >= 0)) return;
+  const double alpha = r.refined_alpha, t = r.refined_t;
+  const std::optional<Bounds> b = in_child_process([&] {
+    using I = MpInterval;
+    const I a(alpha), half(I(a / 2)), ti(t);
+    const Q<I> p{I(1), I(0), I(0), I(0)};
+    const Q<I> q{cos(half), I(0), I(0), sin(half)};
+    // alpha <= pi as a double is below pi, so cos(alpha / 2) > 0: the short arc is q itself.
+    const I h(I(ti * a / 2));
+    const Q<I> exact{cos(h), I(0), I(0), sin(h)};
+    return bounds(interval_angle(m.in_mpi(p, q, ti), exact));
+  });
+  if (!b || !(b->lower <= r.refined_angle_max && r.refined_angle_max <= b->upper)) return;
+  r.certified = true;
+  r.certified_lower = b->lower;
+  r.certified_upper = b->upper;
+  r.certified_width = b->width;
+}
+
 }  // namespace
 
 std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c) {
@@ -435,7 +537,8 @@ std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c)
     r.bound = "grid-refined";
     r.how = std::to_string(na) + " x " + std::to_string(nt) + " (alpha, t) grid in long double (" + std::to_string(c.alphas) +
             " uniform alphas in (0, pi], 40 log-spaced in [1e-6, 0.1]; t = j/" + std::to_string(c.ts) + "); the " +
-            std::to_string(c.refine) + " largest local maxima refined by golden-section search in MPFR (133 bits)";
+            std::to_string(c.refine) + " largest local maxima refined by golden-section search in MPFR (" +
+            std::to_string(mpfr_bits<reference_digits>()) + " bits); the largest enclosed in MPFI at the reported (alpha, t)";
     // Statistics over the grid (every grid point a sample; the index is the grid position).
     struct Peak {
       double v;
@@ -479,13 +582,18 @@ std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c)
         t = golden_max<Mp>([&](const Mp& x) { return approximation_error<Mp>(m.in_mp, alpha, x).first; }, t_lo, t_hi);
         alpha = golden_max<Mp>([&](const Mp& x) { return approximation_error<Mp>(m.in_mp, x, t).first; }, a_lo, a_hi);
       }
-      const double v = static_cast<double>(approximation_error<Mp>(m.in_mp, alpha, t).first);
+      // The point reported is (alpha, t) rounded to double, and the value reported is the one
+      // at that point (the error is flat to second order at the maximum: the rounding of the
+      // argument changes it by ~1e-32 relative).
+      const double ad = static_cast<double>(alpha), td = static_cast<double>(t);
+      const double v = static_cast<double>(approximation_error<Mp>(m.in_mp, Mp(ad), Mp(td)).first);
       if (v > r.refined_angle_max) {
         r.refined_angle_max = v;
-        r.refined_alpha = static_cast<double>(alpha);
-        r.refined_t = static_cast<double>(t);
+        r.refined_alpha = ad;
+        r.refined_t = td;
       }
     }
+    certify_refined(m, r);
     if (peaks.empty()) r.refined_angle_max = r.metrics.angle.max < 0 ? 0 : r.metrics.angle.max;
     out.push_back(std::move(r));
   }

@@ -102,6 +102,14 @@ TEST(Approximation, NlerpMaximumMatchesTheClosedForm) {
   EXPECT_NEAR(std::min(rs[0].refined_t, 1 - rs[0].refined_t), ts, 1e-5);
   EXPECT_NEAR(rs[0].refined_alpha, pi, 1e-6);
   EXPECT_GE(rs[0].refined_angle_max, rs[0].metrics.angle.max);  // refinement never lowers the grid max
+  // The refined maximum is certified: an MPFI enclosure of the formula's exact error at the
+  // reported point, containing the MPFR value; its width is the interval arithmetic's (~1e-39),
+  // so the enclosure decides every digit of a double.
+  ASSERT_TRUE(rs[0].certified);
+  EXPECT_LE(rs[0].certified_lower, rs[0].refined_angle_max);
+  EXPECT_GE(rs[0].certified_upper, rs[0].refined_angle_max);
+  EXPECT_LT(rs[0].certified_width, 1e-30);
+  EXPECT_NEAR(rs[0].certified_lower, want, 1e-9 * want);
   // le90: the largest error is at α = 90° (4D angle 45°): smaller than the full range's.
   EXPECT_LT(rs[1].refined_angle_max, want);
 }
@@ -169,6 +177,71 @@ TEST(Rounding, LerpNormErrorIsItsExactArithmeticShortfall) {
   const auto rs = run_rounding<double>(method("lerp"), c);
   EXPECT_LE(rs[0].metrics.norm.max, 1 - std::cos(std::numbers::pi / 4) + 1e-12);
   EXPECT_GT(rs[0].metrics.norm.max, 0.25);
+}
+
+TEST(Approximation, EveryMethodOfLibIsCertifiedAtItsRefinedMaximum) {
+  // No formula of lib/ branches on a comparison MPFI cannot decide at its refined maximum (an
+  // undecidable one would leave the maximum uncertified, not crash: certify_refined evaluates
+  // in a child process).
+  GridConfig g;
+  g.alphas = 16;
+  g.ts = 8;
+  g.refine = 1;
+  for (const Method& m : methods()) {
+    if (m.library || !m.in_mpi) continue;
+    const auto rs = run_approximation(m, g);
+    for (const auto& r : rs) {
+      if (r.refined_angle_max <= 0) continue;  // an exact slerp: no maximum to certify
+      EXPECT_TRUE(r.certified) << m.name << " " << r.range;
+      EXPECT_LE(r.certified_lower, r.refined_angle_max) << m.name;
+      EXPECT_GE(r.certified_upper, r.refined_angle_max) << m.name;
+    }
+  }
+}
+
+TEST(Fma, TwinsAreContractedBuildsOfTheSameFormulas) {
+  if (!fma_supported()) GTEST_SKIP() << "this CPU has no FMA: the float+fma twins are not used";
+  // Every method of lib/ has a twin; on random inputs the twin agrees with the plain float build
+  // to a few ulps (the same formula, fewer roundings) but not always to the bit: if it did on
+  // every sample the contraction flags would not have reached the twins' code.
+  int methods_with_differences = 0;
+  for (const Method& m : methods()) {
+    if (m.library) continue;
+    ASSERT_TRUE(static_cast<bool>(m.in_float_fma)) << m.name;
+    int differ = 0;
+    for (std::uint64_t i = 0; i < 2000; ++i) {
+      const Sample<float> s = make_sample<float>(1, i);
+      const orient::Quat<float> a = m.in_float(s.p, s.q, s.t), b = m.in_float_fma(s.p, s.q, s.t);
+      if (a.w != b.w || a.x != b.x || a.y != b.y || a.z != b.z) ++differ;
+      // 64 ulps at unit scale: far above the few roundings a contraction removes, far below any
+      // formula difference (the approximations differ from slerp by >= 1e-7 rad). Not in the tie
+      // zone |p.q| <= 4 eps (rotations within ulps of 180 degrees): there the sign of the rounded
+      // dot picks the arc, and a contraction may flip it (the engine accepts either arc there).
+      const double d = orient::dot(orient::Quat<double>{s.p.w, s.p.x, s.p.y, s.p.z}, orient::Quat<double>{s.q.w, s.q.x, s.q.y, s.q.z});
+      if (std::isfinite(a.w) && m.name != "slide46_literal" && std::fabs(d) > 4.0 * static_cast<double>(std::numeric_limits<float>::epsilon())) {
+        EXPECT_LE(orient::norm(orient::Quat<float>(a - b)), 64 * std::numeric_limits<float>::epsilon()) << m.name << " sample " << i;
+      }
+    }
+    if (differ > 0) ++methods_with_differences;
+  }
+  EXPECT_GT(methods_with_differences, 40);
+  RoundingConfig c;
+  c.samples = 500;
+  c.fma = true;
+  const auto rs = run_rounding<float>(method("nlerp"), c);
+  EXPECT_EQ(rs[0].precision, "float+fma");
+}
+
+TEST(Search, TheLargestErrorFoundIsCertified) {
+  RoundingConfig c;
+  c.samples = 2000;
+  SearchConfig sc;
+  sc.starts = 2;
+  sc.evaluations = 200;
+  const StudyResult r = run_search<float>(method("slerp"), c, sc);
+  ASSERT_TRUE(r.certified);
+  EXPECT_LE(r.certified_lower, r.metrics.angle.max * (1 + 1e-6));  // the search's value is long double based
+  EXPECT_GE(r.certified_upper * (1 + 1e-6), r.metrics.angle.max);
 }
 
 TEST(Samples, AreReproducibleFromSeedAndIndexAlone) {

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -46,12 +47,17 @@ struct StudyResult {
   std::string how;       // the details of that (grid size, refinement, reference)
   std::uint64_t samples = 0;
   Metrics metrics;
-  // Grid-refined study only: the refined maximum of the angle error and where it is.
+  // Grid-refined study only: the refined maximum of the angle error and where it is (alpha and
+  // t are doubles: the point reported is exactly the point certified).
   double refined_angle_max = -1;
   double refined_alpha = 0, refined_t = 0;
-  // Rounding study: the maximum's angle error re-evaluated in MPFI (certify.hpp): an enclosure.
+  // ... and the formula's exact-arithmetic error at that point enclosed in MPFI (certified_*
+  // below; certified is false if some branch of the formula could not be decided in intervals).
+  // Rounding and search studies: the maximum's angle error re-evaluated in MPFI (certify.hpp):
+  // an enclosure. Approximation study: the enclosure of the refined maximum (above).
   bool certified = false;
   double certified_lower = 0, certified_upper = 0;
+  double certified_width = 0;  // the MPFI interval's own width (upper - lower adds the rounding to double)
 };
 
 /// The two ranges: "full" (rotations up to 180°) and "le90" (rotations <= 90°, |p·q| >= cos 45°).
@@ -62,7 +68,21 @@ struct RoundingConfig {
   std::uint64_t seed = 20261213;
   int threads = 1;
   int shard = 0, shards = 1;  // this process computes samples i with i % shards == shard
+  bool fma = false;           // T = float only: measure the method's FMA twin ("float+fma")
 };
+
+/// The precision label of a run: "float", "float+fma" or "double".
+template <class T>
+std::string precision_label(const RoundingConfig& c) {
+  return std::is_same_v<T, float> ? (c.fma ? "float+fma" : "float") : "double";
+}
+
+/// The function a rounding or search run measures (m.in_float_fma when c.fma).
+template <class T>
+const Interp<T>& measured(const Method& m, const RoundingConfig& c) {
+  if constexpr (std::is_same_v<T, float>) return m.in_float_variant(c.fma);
+  else return m.in<T>();
+}
 
 /// Rounding study of one method in T (float or double): results for "full" and "le90".
 template <class T>
