@@ -302,7 +302,8 @@ double angle_error_against(const orient::Quat<R>& ref, const orient::Quat<T>& r)
 }
 
 /// --benchmark: the rounding study's core loop (method + reference + angle error) both ways at
-/// equal sample count, one thread each: with the cheap long double reference the engine uses,
+/// equal sample count, one thread each: with the cheap reference the engine uses (double for
+/// float inputs, long double for double inputs: reference.hpp, with proven bounds),
 /// and with an all-MPFR reference (reference.hpp's slerp_reference_mpfr, 133 bits). Prints
 /// checked samples per second, the ratio, and both maxima (they must agree to 3 digits).
 template <class T>
@@ -338,7 +339,7 @@ void benchmark_one(const acc::Method& m, const acc::Interp<T>& f, const std::str
 
 int run_benchmark(const AccuracyOptions& o, const std::vector<const acc::Method*>& chosen) {
   std::cout << "benchmark: " << o.samples << " samples per method and precision, seed " << o.seed
-            << ", one thread each; samples/s with the long double reference (engine) and with an all-MPFR "
+            << ", one thread each; samples/s with the engine's reference (double for float, long double for double) and with an all-MPFR "
                "(" << acc::mpfr_bits<acc::reference_digits>() << "-bit) reference\n";
   std::cout << fmt::format("{:<16} {:<9} {:>12} {:>12} {:>9}   {:<10}  {:<10}\n", "method", "type", "engine/s", "mpfr/s",
                            "ratio", "max (eng)", "max (mpfr)");
@@ -592,7 +593,7 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   sub->add_option("--json", o->json_path, "JSON output file (default: stdout)");
   sub->add_option("--csv", o->csv_path, "CSV output file");
   sub->add_flag("--benchmark", o->benchmark,
-                "Time the rounding study's loop with the engine's long double reference and with an all-MPFR one");
+                "Time the rounding study's loop with the engine's cheap reference and with an all-MPFR one");
   auto list = std::make_shared<bool>(false);
   sub->add_flag("--list-methods", *list, "List the methods and exit");
   auto files = std::make_shared<std::vector<std::string>>();

@@ -2,6 +2,7 @@
 #include "orientcheck/accuracy/study.hpp"
 
 #include "orientcheck/accuracy/certify.hpp"
+#include "orientcheck/accuracy/fast_angle.hpp"
 #include "orientcheck/accuracy/reference.hpp"
 
 #include <algorithm>
@@ -63,22 +64,70 @@ std::string hex(const Q<T>& q) {
 /// The 3D rotation angle from a to the normalized b.
 LD angle_to(const Q<LD>& a, const Q<LD>& b) { return orient::angle_between(orient::normalized(a), orient::normalized(b)); }
 
+/// The scalar of the rounding study's reference for inputs in T: double for float inputs
+/// (slerp_reference_d: componentwise <= (19 + 16t) 2^-53 proven, 6.5e-8 of a float ulp), long
+/// double for double inputs (slerp_reference: <= (24 + 23t) 2^-64, 0.012 of a double ulp).
+template <class T>
+using RefScalar = std::conditional_t<std::is_same_v<T, float>, double, LD>;
+
+template <class T>
+SlerpReference<RefScalar<T>> reference_of(const Q<T>& p, const Q<T>& q, const T& t, orient::Path path) {
+  if constexpr (std::is_same_v<T, float>) return slerp_reference_d(p, q, t, path);
+  else return slerp_reference(p, q, t, path);
+}
+
+template <class R, class T>
+Q<R> lift_to(const Q<T>& q) {
+  return {static_cast<R>(q.w), static_cast<R>(q.x), static_cast<R>(q.y), static_cast<R>(q.z)};  // exact
+}
+
+/// The 3D rotation angle between a unit reference and a method's result r, normalized in R
+/// (fast_angle.hpp: relative error <= 10 2^-53 in double, 12 2^-64 in long double).
+template <class R, class T>
+R angle_to_unit(const Q<R>& unit_ref, const Q<T>& r) {
+  return rotation_angle_between_units<R>(unit_ref, orient::normalized(lift_to<R>(r)));
+}
+
 }  // namespace
 
 // The samples are generated in double: the inputs a method gets are the rounded values
 // themselves (the reference starts from them exactly), so the generator only has to get the
 // distribution right, not the digits — and double's libm is 5x cheaper than long double's, which
-// matters when the reference is as cheap as it is here (see --benchmark).
+// matters when the reference is as cheap as it is here (see --benchmark); for the same reason the
+// uniform rotations and axes use no trigonometry (Marsaglia's rejection method).
 namespace {
 double uniform_d(std::uint64_t& s) { return std::ldexp(static_cast<double>(splitmix(s) >> 11), -53); }
-Q<double> uniform_rotation_d(std::uint64_t& s) {
-  const double u1 = uniform_d(s), u2 = uniform_d(s), u3 = uniform_d(s);
-  const double two_pi = 6.283185307179586;
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return {a * std::sin(two_pi * u2), a * std::cos(two_pi * u2), b * std::sin(two_pi * u3), b * std::cos(two_pi * u3)};
+/// A point of the unit disk, uniform (rejection from the square: 4/pi tries on average).
+std::pair<double, double> in_disk(std::uint64_t& s, double& r2) {
+  double x, y;
+  do {
+    x = 2 * uniform_d(s) - 1;
+    y = 2 * uniform_d(s) - 1;
+    r2 = x * x + y * y;
+  } while (!(r2 < 1 && r2 > 0));
+  return {x, y};
 }
-double log_uniform_d(std::uint64_t& s, double lo, double hi) {
-  return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uniform_d(s));
+/// Uniform on S^3 (so uniform on SO(3)) without trigonometry: Marsaglia (1972), "Choosing a
+/// point from the surface of a sphere", Ann. Math. Stat. 43(2): (x1, x2, x3 f, x4 f) with
+/// (x1, x2), (x3, x4) uniform in the disk and f = sqrt((1 - s1) / s2).
+Q<double> uniform_rotation_d(std::uint64_t& s) {
+  double s1, s2;
+  const auto [x1, x2] = in_disk(s, s1);
+  const auto [x3, x4] = in_disk(s, s2);
+  const double f = std::sqrt((1 - s1) / s2);
+  return {x1, x2, x3 * f, x4 * f};
+}
+/// Uniform on S^2, the same paper: (2 x sqrt(1 - r2), 2 y sqrt(1 - r2), 1 - 2 r2).
+std::array<double, 3> uniform_axis_d(std::uint64_t& s) {
+  double r2;
+  const auto [x, y] = in_disk(s, r2);
+  const double g = 2 * std::sqrt(1 - r2);
+  return {x * g, y * g, 1 - 2 * r2};
+}
+/// Log-uniform in [1e-9, 0.1].
+double log_uniform_small_angle(std::uint64_t& s) {
+  static const double lo = std::log(1e-9), hi = std::log(0.1);
+  return std::exp(lo + (hi - lo) * uniform_d(s));
 }
 }  // namespace
 
@@ -94,16 +143,15 @@ Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
   double alpha = 0;
   switch (out.stratum) {
     case 0: q = uniform_rotation_d(s); break;
-    case 1: alpha = log_uniform_d(s, 1e-9, 0.1); break;
-    case 2: alpha = pi - log_uniform_d(s, 1e-9, 0.1); break;
-    case 3: alpha = log_uniform_d(s, 1e-9, 0.1); break;
+    case 1: alpha = log_uniform_small_angle(s); break;
+    case 2: alpha = pi - log_uniform_small_angle(s); break;
+    case 3: alpha = log_uniform_small_angle(s); break;
     default: alpha = pi * (1 - uniform_d(s)); break;
   }
   if (out.stratum != 0) {
-    const double z = 2 * uniform_d(s) - 1, phi = 6.283185307179586 * uniform_d(s);
-    const double rr = std::sqrt(std::max(0.0, 1 - z * z));
+    const std::array<double, 3> axis = uniform_axis_d(s);
     const double c = std::cos(alpha / 2), sn = std::sin(alpha / 2);
-    const Q<double> r{c, sn * rr * std::cos(phi), sn * rr * std::sin(phi), sn * z};
+    const Q<double> r{c, sn * axis[0], sn * axis[1], sn * axis[2]};
     q = p * r;
     if (out.stratum == 3) q = -q;  // the same rotation, on the far side of the 4D sphere
   }
@@ -120,15 +168,25 @@ Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
 /// ulps of 180 degrees) the short arc is not determined by the inputs — their own rounding
 /// (eps_T/2 per component) can flip the sign of the dot — so a method may take either arc there:
 /// the reference is then the one of the two arcs nearer to r.
+/// |p.q| <= 4 eps_T is |cos Omega| <= 4 eps_T, i.e. |Omega - pi/2| <= 4 eps_T to first order (the
+/// difference, ~(4 eps)^3, is far below the reference's own error). The result's `alpha` is the
+/// 3D angle between p and q, 2 min(Omega, pi - Omega): the same for either arc.
 template <class T>
-Q<LD> nearer_reference(const Q<T>& p, const Q<T>& q, const T& t, const Q<T>& r) {
-  const Q<LD> ref = slerp_reference(p, q, t, orient::Path::shortest).value;
-  if (!finite(r) || !(orient::norm(lift(r)) > 0)) return ref;
-  const LD d = orient::dot(orient::normalized(lift(p)), orient::normalized(lift(q)));
-  if (!(std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon()))) return ref;
-  const Q<T> far_end = d < 0 ? q : Q<T>(-q);  // the arc the short-path rule did not take
-  const Q<LD> other = slerp_reference(p, far_end, t, orient::Path::as_given).value;
-  return angle_to(other, lift(r)) < angle_to(ref, lift(r)) ? other : ref;
+struct NearerReference {
+  Q<RefScalar<T>> value;
+  RefScalar<T> alpha;
+};
+template <class T>
+NearerReference<T> nearer_reference(const Q<T>& p, const Q<T>& q, const T& t, const Q<T>& r) {
+  using R = RefScalar<T>;
+  const SlerpReference<R> ref = reference_of<T>(p, q, t, orient::Path::shortest);
+  const R pi = static_cast<R>(3.141592653589793238462643383279502884L);
+  const R alpha = R(2) * std::min(ref.omega, R(pi - ref.omega));
+  if (!finite(r) || !(orient::norm(lift(r)) > 0)) return {ref.value, alpha};
+  if (!(std::fabs(ref.omega - pi / 2) <= 4 * static_cast<R>(std::numeric_limits<T>::epsilon()))) return {ref.value, alpha};
+  const Q<T> far_end = ref.flipped ? q : Q<T>(-q);  // the arc the short-path rule did not take (exact sign)
+  const SlerpReference<R> other = reference_of<T>(p, far_end, t, orient::Path::as_given);
+  return {angle_to_unit<R>(other.value, r) < angle_to_unit<R>(ref.value, r) ? other.value : ref.value, alpha};
 }
 
 /// Re-evaluate the angle error of f at (p, q, t) in MPFI (certify.hpp, precision.hpp) and store
@@ -178,10 +236,12 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
       const Sample<T> s = make_sample<T>(c.seed, i);
       const Q<LD> lp = lift(s.p), lq = lift(s.q);
       const LD lt = static_cast<LD>(s.t);
+      using R = RefScalar<T>;
       const Q<T> r = f(s.p, s.q, s.t);
-      const Q<LD> ref = nearer_reference(s.p, s.q, s.t, r);
+      const NearerReference<T> nearer = nearer_reference(s.p, s.q, s.t, r);
+      const Q<LD> ref = lift_to<LD>(nearer.value);
       const auto describe = [&] { return "p = " + hex(s.p) + ", q = " + hex(s.q) + ", t = " + hex(s.t); };
-      const LD alpha = angle_to(lp, lq);
+      const LD alpha = nearer.alpha;
       const bool le90 = alpha <= 1.570796326794896619231321691639751442L;
       // Every metric of this sample, computed once, then added to each range it belongs to.
       const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -190,7 +250,7 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
         const bool ok = finite(r);
         const Q<LD> lr = lift(r);
         const LD n = orient::norm(lr);
-        if (ok && n > 0) v_angle = static_cast<double>(angle_to(ref, lr));
+        if (ok && n > 0) v_angle = static_cast<double>(angle_to_unit<R>(nearer.value, r));
         if (ok) v_norm = static_cast<double>(std::fabs(n - 1));
         // Components in ulps of T: max_i |r_i - ref_i| in units of the ulp of T at the
         // reference's largest component (in [0.5, 1] for a unit quaternion, so the unit is
@@ -209,8 +269,8 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
         }
         // Endpoints in T.
         const Q<T> r0 = f(s.p, s.q, T(0)), r1 = f(s.p, s.q, T(1));
-        const double e0 = finite(r0) ? static_cast<double>(angle_to(lp, lift(r0))) : nan;
-        const double e1 = finite(r1) ? static_cast<double>(angle_to(lq, lift(r1))) : nan;
+        const double e0 = finite(r0) ? static_cast<double>(angle_to_unit<R>(orient::normalized(lift_to<R>(s.p)), r0)) : nan;
+        const double e1 = finite(r1) ? static_cast<double>(angle_to_unit<R>(orient::normalized(lift_to<R>(s.q)), r1)) : nan;
         if (std::isfinite(e0) && std::isfinite(e1)) v_end = std::max(e0, e1);
         // Angular velocity of the method's own formula (long double twin) at this (p, q, t), by
         // a central difference with h = 2^-20: truncation h^2/6 phi''' ~ 1e-13 and rounding
@@ -220,7 +280,7 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
           const LD h = std::ldexp(LD(1), -20);
           const LD t0 = std::max(LD(0), lt - h), t1 = std::min(LD(1), lt + h);
           const Q<LD> np = orient::normalized(lp);
-          const LD v = (angle_to(np, twin(lp, lq, t1)) - angle_to(np, twin(lp, lq, t0))) / (t1 - t0);
+          const LD v = (angle_to_unit<LD>(np, twin(lp, lq, t1)) - angle_to_unit<LD>(np, twin(lp, lq, t0))) / (t1 - t0);
           v_vel = std::isfinite(static_cast<double>(v)) ? static_cast<double>(std::fabs(v / alpha - 1)) : nan;
         }
       }
@@ -250,7 +310,9 @@ std::vector<StudyResult> run_rounding(const Method& m, const RoundingConfig& c) 
     r.bound = "sampled (lower bound)";
     r.how = "random pairs, 5 strata (" + std::string(stratum_names[0]) + "; " + stratum_names[1] + "; " + stratum_names[2] +
             "; " + stratum_names[3] + "; " + stratum_names[4] +
-            "), t uniform; reference: exact slerp of the normalized inputs in long double (error ~1e-19)";
+            "), t uniform; reference: exact slerp of the normalized inputs, " +
+            std::string(std::is_same_v<T, float> ? "in double (componentwise error <= (19 + 16t) 2^-53 proven)"
+                                                 : "in long double (componentwise error <= (24 + 23t) 2^-64 proven)");
     for (const auto& acc : per_thread) r.metrics.merge(acc[static_cast<std::size_t>(range)]);
     r.samples = r.metrics.angle.count + r.metrics.angle.nan_count;
     certify_maximum<T>(f, c.seed, r);
@@ -265,8 +327,7 @@ double angle_error_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T&
   if (!finite(r)) return std::numeric_limits<double>::infinity();
   const Q<LD> lr = lift(r);
   if (!(orient::norm(lr) > 0)) return std::numeric_limits<double>::infinity();
-  const LD err = angle_to(nearer_reference(p, q, t, r), lr);
-  return static_cast<double>(err);
+  return static_cast<double>(angle_to_unit<RefScalar<T>>(nearer_reference(p, q, t, r).value, r));
 }
 
 template <class T>

@@ -1,12 +1,15 @@
 // Tests of accuracy/include/orientcheck/accuracy/reference.hpp: hand-computed cases, the
 // proven bound of the cheap (long double) reference against MPFR on random and adversarial
 // inputs, the assumptions of that bound (libm accuracy, exact minors), the MPFR reference
-// against a higher precision and against orient::slerp, MPFI containment, and why
-// Boost 1.74's cpp_bin_float is not one of the reference backends.
+// against a higher precision and against orient::slerp, MPFI containment, the double
+// reference for float inputs (slerp_reference_d) within its proven bound and the libm
+// assumption of that bound, and why Boost 1.74's cpp_bin_float is not one of the reference
+// backends.
 #include <gtest/gtest.h>
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -493,6 +496,199 @@ TEST(MpfrReference, MpfiEnclosureContainsTheTruthAndTheCheapValueIsWithinItsBoun
                 near(e.value.z, s.value.z))
         << show(c.p, c.q, c.t, c.path);
   }
+}
+
+// ---- the double reference for float inputs (slerp_reference_d) --------------------------------
+
+constexpr double ud = d_unit_roundoff;
+
+Truth max_dev(const Quat<double>& a, const Quat<Truth>& b) {
+  const Truth d[4] = {abs(Truth(Truth(a.w) - b.w)), abs(Truth(Truth(a.x) - b.x)), abs(Truth(Truth(a.y) - b.y)),
+                      abs(Truth(Truth(a.z) - b.z))};
+  Truth m = d[0];
+  for (const Truth& x : d)
+    if (x > m) m = x;
+  return m;
+}
+
+/// The rounding study's five strata (study.cpp's make_sample, here with a seeded mt19937_64):
+/// 0 p, q uniform; 1 α log-uniform in [1e-9, 0.1]; 2 α = π − that; 3 4D antipodes q ≈ −p (α as
+/// in 1); 4 α uniform in (0, π]. α is the 3D angle from p to q; the pair is rounded to float.
+/// t: a quarter 0, a quarter 1, half Inputs::t (uniform or next to the ends).
+std::vector<Case<float>> study_strata(std::uint64_t seed, int per_stratum) {
+  Inputs<float> in(seed);
+  std::mt19937_64 rng(seed ^ 0x5eedULL);
+  const auto uni = [&] { return std::ldexp(static_cast<double>(rng() >> 11), -53); };
+  const auto unit_d = [&] {
+    std::normal_distribution<double> n;
+    return orient::normalized(Quat<double>{n(rng), n(rng), n(rng), n(rng)});
+  };
+  const double pi = 3.141592653589793;
+  const auto log_uniform = [&](double lo, double hi) { return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uni()); };
+  const auto to_float = [](const Quat<double>& x) {
+    return Quat<float>{static_cast<float>(x.w), static_cast<float>(x.x), static_cast<float>(x.y), static_cast<float>(x.z)};
+  };
+  std::vector<Case<float>> out;
+  for (int stratum = 0; stratum < 5; ++stratum) {
+    for (int i = 0; i < per_stratum; ++i) {
+      const Quat<double> p = unit_d();
+      Quat<double> q = unit_d();
+      if (stratum != 0) {
+        const double alpha = stratum == 1 || stratum == 3 ? log_uniform(1e-9, 0.1)
+                             : stratum == 2              ? pi - log_uniform(1e-9, 0.1)
+                                                         : pi * (1 - uni());
+        const double z = 2 * uni() - 1, phi = 2 * pi * uni(), rr = std::sqrt(std::max(0.0, 1 - z * z));
+        const double c = std::cos(alpha / 2), sn = std::sin(alpha / 2);
+        q = p * Quat<double>{c, sn * rr * std::cos(phi), sn * rr * std::sin(phi), sn * z};
+        if (stratum == 3) q = -q;
+      }
+      const int k = static_cast<int>(rng() % 4);
+      const float t = k == 0 ? 0.0f : k == 1 ? 1.0f : in.t();
+      out.push_back({to_float(p), to_float(q), t, rng() % 4 == 0 ? Path::as_given : Path::shortest});
+    }
+  }
+  return out;
+}
+
+TEST(DoubleReference, HandComputedCases) {
+  // The 90° rotation about z at t = ½: (cos π/8, 0, 0, sin π/8), Ω = π/4 (see the long double
+  // test for why (c, 0, 0, c) with c = 0.70710677f is exactly a 90° rotation).
+  const auto f = slerp_reference_d(Quat<float>{1, 0, 0, 0}, Quat<float>{0.70710677f, 0, 0, 0.70710677f}, 0.5f, Path::shortest);
+  const Truth b(cheap_reference_d_bound(0.5));
+  EXPECT_LE(abs(Truth(Truth(f.value.w) - cos_pi_8())), b);
+  EXPECT_LE(abs(Truth(Truth(f.value.z) - sin_pi_8())), b);
+  EXPECT_EQ(f.value.x, 0.0);
+  EXPECT_LE(abs(Truth(Truth(f.omega) - truth_pi() / 4)), Truth(cheap_omega_d_relative_bound) * truth_pi() / 4);
+  EXPECT_LE(abs(Truth(Truth(f.rotation_angle_from_p(0.5)) - truth_pi() / 4)), 13 * Truth(ud) * truth_pi() / 4);
+  // The same through −q: shortest flips, as given goes the long way (s(½) = (sin π/8, 0, 0, −cos π/8)).
+  const Quat<float> nq{-0.70710677f, 0, 0, -0.70710677f};
+  const auto s = slerp_reference_d(Quat<float>{1, 0, 0, 0}, nq, 0.5f, Path::shortest);
+  EXPECT_TRUE(s.flipped);
+  EXPECT_LE(abs(Truth(Truth(s.value.w) - cos_pi_8())), b);
+  const auto g = slerp_reference_d(Quat<float>{1, 0, 0, 0}, nq, 0.5f, Path::as_given);
+  EXPECT_FALSE(g.flipped);
+  EXPECT_LE(abs(Truth(Truth(g.value.w) - sin_pi_8())), b);
+  EXPECT_LE(abs(Truth(Truth(g.value.z) + cos_pi_8())), b);
+  // Exact antipode as given: the circle through i·p̂; shortest: Ω = 0, s = p̂.
+  const auto a = slerp_reference_d(Quat<float>{1, 0, 0, 0}, Quat<float>{-1, 0, 0, 0}, 0.5f, Path::as_given);
+  EXPECT_TRUE(a.antipodal);
+  EXPECT_LE(std::fabs(a.value.x - 1), cheap_reference_d_bound(0.5));
+  EXPECT_LE(std::fabs(a.value.w), cheap_reference_d_bound(0.5));
+  const auto z = slerp_reference_d(Quat<float>{1, 0, 0, 0}, Quat<float>{-2, 0, 0, 0}, 0.3f, Path::shortest);
+  EXPECT_TRUE(z.flipped);
+  EXPECT_EQ(z.omega, 0.0);
+  EXPECT_EQ(z.value.w, 1.0);
+  // Invalid input: NaN and the flag.
+  const auto n = slerp_reference_d(Quat<float>{0, 0, 0, 0}, Quat<float>{1, 0, 0, 0}, 0.5f, Path::shortest);
+  EXPECT_FALSE(n.valid);
+  EXPECT_TRUE(std::isnan(n.value.w));
+  EXPECT_FALSE(slerp_reference_d(Quat<float>{1, 0, 0, 0}, Quat<float>{1, 0, 0, 0}, INFINITY, Path::shortest).valid);
+}
+
+/// slerp_reference_d accepts t only as a float (a double t would be rounded silently).
+template <class Tt>
+concept DoubleReferenceTakes = requires(Tt t) { slerp_reference_d(Quat<float>{}, Quat<float>{}, t, Path::shortest); };
+static_assert(DoubleReferenceTakes<float> && !DoubleReferenceTakes<double> && !DoubleReferenceTakes<long double>);
+
+TEST(DoubleReference, SignOfADotProductThatDoubleRoundsWrongIsDecidedExactly) {
+  // p·q = 1 + 2^-60 − 1 − 2^-61 = +2^-61 exactly, but double sums (1 + 2^-60) to 1 and gets
+  // −2^-61: the wrong sign. Below the 2^-50·Σ|p_i q_i| threshold the exact decision is used.
+  const Quat<float> p{1, std::ldexp(1.0f, -30), -1, -std::ldexp(1.0f, -31)};
+  const Quat<float> q{1, std::ldexp(1.0f, -30), 1, std::ldexp(1.0f, -30)};
+  const auto dbl = [](float v) { return static_cast<double>(v); };
+  const double naive = dbl(p.w) * dbl(q.w) + dbl(p.x) * dbl(q.x) + dbl(p.y) * dbl(q.y) + dbl(p.z) * dbl(q.z);
+  ASSERT_LT(naive, 0.0);  // the case really discriminates
+  EXPECT_FALSE(slerp_reference_d(p, q, 0.5f, Path::shortest).flipped);
+  EXPECT_FALSE((slerp_reference_mpfr<40>(p, q, 0.5f, Path::shortest).flipped));
+  // The negated q: exact sign −, flipped.
+  EXPECT_TRUE(slerp_reference_d(p, -q, 0.5f, Path::shortest).flipped);
+}
+
+TEST(DoubleReference, FloatInputsWithinTheProvenBound) {
+  // 15000 cases of the study's five strata + 6000 adversarial (12 kinds × 500) + 3000 random
+  // from Inputs, against the MPFR reference at 134 bits (its own proven error 47·2^-134 ≈ 2e-39,
+  // 10^-24 of the bound tested, is added to the tolerance).
+  std::vector<Case<float>> all = study_strata(20240611, 3000);
+  for (const Case<float>& c : cases<float>(20240612, 3000, 6000)) all.push_back(c);
+  ASSERT_GE(all.size(), 20000u);
+  double worst_ratio = 0, worst_dev_u = 0, worst_omega_u = 0;
+  std::string worst_case;
+  for (const Case<float>& c : all) {
+    const auto s = slerp_reference_d(c.p, c.q, c.t, c.path);
+    const auto h = slerp_reference_mpfr<40>(c.p, c.q, c.t, c.path);
+    ASSERT_TRUE(s.valid && h.valid) << show(c.p, c.q, c.t, c.path);
+    ASSERT_EQ(s.flipped, h.flipped) << show(c.p, c.q, c.t, c.path);
+    ASSERT_EQ(s.antipodal, h.antipodal) << show(c.p, c.q, c.t, c.path);
+    const Truth hv[4] = {Truth(h.value.w), Truth(h.value.x), Truth(h.value.y), Truth(h.value.z)};
+    const Truth dev = max_dev(s.value, Quat<Truth>{hv[0], hv[1], hv[2], hv[3]});
+    const double bound = cheap_reference_d_bound(static_cast<double>(c.t));
+    ASSERT_LE(dev, Truth(bound) + Truth(mpfr_reference_bound<40>(Mpfr<40>(c.t)))) << show(c.p, c.q, c.t, c.path);
+    const double ratio = static_cast<double>(dev / Truth(bound));
+    if (ratio > worst_ratio) worst_ratio = ratio, worst_case = show(c.p, c.q, c.t, c.path);
+    worst_dev_u = std::max(worst_dev_u, static_cast<double>(dev / Truth(ud)));
+    const Truth om_err = abs(Truth(Truth(s.omega) - Truth(h.omega)));
+    ASSERT_LE(om_err, (Truth(cheap_omega_d_relative_bound) + ldexp(Truth(1), -120)) * Truth(h.omega)) << show(c.p, c.q, c.t, c.path);
+    if (h.omega > 0) worst_omega_u = std::max(worst_omega_u, static_cast<double>(om_err / Truth(h.omega) / Truth(ud)));
+  }
+  std::printf("[float inputs] double reference vs MPFR-134 over %zu cases: max componentwise deviation %.3f u (u = 2^-53; "
+              "bound 19 + 16|t| u, <= 35 u = %.3e), max deviation/bound %.4f, max relative Omega error %.3f u (bound 12 u); "
+              "worst at %s\n",
+              all.size(), worst_dev_u, cheap_reference_d_bound(1.0), worst_ratio, worst_omega_u, worst_case.c_str());
+  ::testing::Test::RecordProperty("float_double_reference_max_deviation_u", std::to_string(worst_dev_u));
+  // Not absurdly loose, and the comparison sees double rounding (not a copy of the truth).
+  EXPECT_GE(worst_ratio, 1e-3);
+  EXPECT_GT(worst_dev_u, 0.05);
+}
+
+TEST(DoubleReference, AgreesWithTheLongDoubleReference) {
+  // Both evaluate the same exact value: they agree to the sum of their bounds, and more closely
+  // than the double bound alone (a gross formula error in either would show).
+  const std::vector<Case<float>> all = study_strata(555, 400);
+  for (const Case<float>& c : all) {
+    const auto d = slerp_reference_d(c.p, c.q, c.t, c.path);
+    const auto l = slerp_reference(c.p, c.q, c.t, c.path);
+    ASSERT_EQ(d.flipped, l.flipped);
+    const LD tol = static_cast<LD>(cheap_reference_d_bound(static_cast<double>(c.t))) + cheap_reference_bound(static_cast<LD>(c.t));
+    const LD dev = std::max({std::fabs(d.value.w - l.value.w), std::fabs(d.value.x - l.value.x), std::fabs(d.value.y - l.value.y),
+                             std::fabs(d.value.z - l.value.z)});
+    ASSERT_LE(dev, tol) << show(c.p, c.q, c.t, c.path);
+  }
+}
+
+/// ulp of a double value y: 2^(floor(log2|y|) − 52).
+Mpfr<40> ulp_d(const Mpfr<40>& y) {
+  const long e = mpfr_get_exp(y.backend().data());  // y = m·2^e, m ∈ [½, 1)
+  return ldexp(Mpfr<40>(1), static_cast<int>(e - 53));
+}
+
+TEST(CheapReferenceAssumptions, DoubleLibmWithinOneUlp) {
+  // A1d of reference.hpp (and the atan2 of fast_angle.hpp): glibc's double sin, cos, atan2
+  // within 1 ulp on the arguments the double reference uses (θ = tΩ ∈ [0, π], tiny, near π
+  // and π/2; atan2 of S ≥ 0 and C of either sign, also of very different magnitudes).
+  std::mt19937_64 rng(17);
+  const auto uni = [&] { return std::ldexp(static_cast<double>(rng() >> 11), -53); };
+  const double pi = 3.141592653589793;
+  double worst_sin = 0, worst_cos = 0, worst_atan2 = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int k = static_cast<int>(rng() % 50);
+    const double theta = i % 4 == 0   ? pi * uni()
+                         : i % 4 == 1 ? std::ldexp(uni(), -k - 10)
+                         : i % 4 == 2 ? pi - std::ldexp(uni(), -k)
+                                      : pi / 2 + (rng() % 2 ? 1 : -1) * std::ldexp(uni(), -k);
+    const Mpfr<40> x(theta);
+    const Mpfr<40> sx = sin(x), cx = cos(x);
+    worst_sin = std::max(worst_sin, static_cast<double>(abs(Mpfr<40>(Mpfr<40>(std::sin(theta)) - sx)) / ulp_d(sx)));
+    worst_cos = std::max(worst_cos, static_cast<double>(abs(Mpfr<40>(Mpfr<40>(std::cos(theta)) - cx)) / ulp_d(cx)));
+    const double s = std::ldexp(uni(), -static_cast<int>(rng() % 100));
+    const double c = (rng() % 2 ? 1 : -1) * std::ldexp(uni(), -static_cast<int>(rng() % 100));
+    const Mpfr<40> at = atan2(Mpfr<40>(s), Mpfr<40>(c));
+    worst_atan2 = std::max(worst_atan2, static_cast<double>(abs(Mpfr<40>(Mpfr<40>(std::atan2(s, c)) - at)) / ulp_d(at)));
+  }
+  std::printf("libm (double) max errors: sin %.3f ulp, cos %.3f ulp, atan2 %.3f ulp (assumed <= 1)\n", worst_sin, worst_cos,
+              worst_atan2);
+  EXPECT_LE(worst_sin, 1.0);
+  EXPECT_LE(worst_cos, 1.0);
+  EXPECT_LE(worst_atan2, 1.0);
 }
 
 // ---- why not cpp_bin_float ---------------------------------------------------------------

@@ -1,7 +1,8 @@
-// orientcheck/accuracy/reference.hpp — the exact slerp of float/double inputs, in two
+// orientcheck/accuracy/reference.hpp — the exact slerp of float/double inputs, in three
 // precisions: a CHEAP long double evaluation with a proven componentwise error bound (for the
-// bulk of the samples) and an MPFR evaluation at a configurable precision (for certification
-// and for the final value of every maximum).
+// bulk of the samples), a cheaper double evaluation for float inputs with its own proven bound
+// (slerp_reference_d, below), and an MPFR evaluation at a configurable precision (for
+// certification and for the final value of every maximum).
 //
 // WHAT IS COMPUTED
 //   Inputs p, q (orient::Quat<F>, F = float or double, taken as exact numbers; any finite
@@ -109,6 +110,71 @@
 //   Cost: 20–29 µs per call at 134 bits, 18–25 µs at 114 bits, 36–40 µs at 336 bits.
 //   For a certified enclosure instead of a point value, see certify.hpp.
 //
+// DOUBLE REFERENCE FOR FLOAT INPUTS: slerp_reference_d(p, q, t, path) -> SlerpReference<double>
+//   The same definition and the same orthonormal-basis formula as slerp_reference, for float
+//   inputs (orient::Quat<float>, t float) evaluated in double (u = 2^-53 ≈ 1.11e-16): 3 to 5×
+//   cheaper than the long double one (SSE2 arithmetic and glibc's double sin/cos/atan2 instead
+//   of x87 transcendentals; see "Cost" below). Fields as SlerpReference<long double>.
+//   PROVEN BOUND, for every finite nonzero float p, q and every finite float t:
+//     |s̃_i − s_i| ≤ cheap_reference_d_bound(t) = (19 + 16·|t|)·2^-53   for each component i,
+//     i.e. ≤ 35·2^-53 = 3.9e-15 for t ∈ [0, 1] (6.5e-8 ulp of float: 2^-24 = 6e-8 is float's
+//     ulp at 1); |Ω̃ − Ω| ≤ cheap_omega_d_relative_bound·Ω = 12u·Ω (relative, for every Ω);
+//     traveled_angle relative 13u; rotation_angle_from_p relative 13u where tΩ ≤ π/2,
+//     otherwise absolute 2(14π + 2)u < 92u.
+//   Measured (reference_test, 24000 float cases against slerp_reference_mpfr<40>: the engine's
+//   five strata, the 12 adversarial kinds and random pairs, t ∈ {0, 1, random, next to the
+//   ends}): at most 3.85u componentwise (0.13 of the bound at the worst ratio), 3.2u relative
+//   in Ω.
+//   Assumptions (the only ones):
+//     A1d. glibc's double sin, cos and atan2 on x86_64 are within 1 ulp, i.e. relative error
+//          ≤ 2u: the known maximum errors that the glibc manual lists for them (section
+//          "Errors in Math Functions", x86_64 column: 1 ulp for double sin and cos, none above
+//          1 for atan2; glibc 2.36 here. Cited from the published manual: Debian's glibc-doc
+//          ships only the man pages, so the table could not be re-read on this machine).
+//          The table holds glibc's test-suite maxima, not a proof: this is an assumption about
+//          a library, like A1. reference_test measures the three against MPFR on 20000
+//          arguments of each kind used here (CheapReferenceAssumptions.DoubleLibmWithinOneUlp):
+//          at most 0.504 ulp (sin), 0.561 (cos), 0.504 (atan2), a factor ~2 inside the 1 ulp.
+//     A2d. sqrt and the four basic operations in double are correctly rounded (IEEE 754; SSE2
+//          sqrtsd), FLT_EVAL_METHOD 0 (compile-time check below).
+//   Derivation: the proof of the long double bound, step by step, with u = 2^-53, the libm
+//   error 2u of A1d instead of 4u, and two simplifications that float inputs allow. No
+//   intermediate underflows or overflows: a product of two floats has at most 48 significant
+//   bits and lies in [2^-298, 2^256], so every quantity below is exact or a normal double
+//   (minors ≥ 2^-298, Ω ≥ 2^-556, ũ_j ≥ 2^-834 when nonzero); only the final products may
+//   underflow, by at most 2^-1074 absolute, absorbed in the slack. N = |p||q|.
+//    0. Sign of p·q, exactly: the four products a_i b_i are exact in double (48 ≤ 53 bits);
+//       their recursive sum c̃ has |c̃ − c| ≤ γ_3·Σ|a_i b_i| ≈ 0.375·2^-50·Σ|a_i b_i|, and the
+//       sum mag̃ of |a_i b_i| is within γ_3 of Σ|a_i b_i|, so |c̃| > 2^-50·mag̃ proves
+//       sign(c̃) = sign(c). Otherwise (|cos Ω| ≲ 1e-15: rare) the long double decision of
+//       slerp_reference decides (itself exact, falling back to an MPFR sum).
+//    1. Minors: both products exact, one rounding: e_m ≤ u (the double-input case of the
+//       long double proof needed 2u).
+//    2. S̃ = sqrt(Σ m̃²): (2u + 6u)/2 + u = e_S ≤ 5u.  |p̃| = sqrt(Σ p_i²): the squares are
+//       exact, 3 additions: 3u/2 + u = e_N ≤ 2.5u.  C̃ = Σ p_i q'_i: products exact,
+//       |C̃ − C| ≤ γ_3·Σ|p_i q'_i| ≤ 3u·N.
+//    3. Ω̃ = atan2(S̃, C̃): the input errors move Ω by ≤ sin Ω·(5u|cos Ω| + 3u), which is
+//       ≤ 8u·Ω (relative) and ≤ 2.5u + 3u = 5.5u (absolute); A1d adds 2u·Ω. Relative: 10u
+//       (stated: 12u). θ̃ = fl(t·Ω̃): |θ̃ − θ| ≤ |t|(5.5u + 2uΩ + uΩ) ≤ |t|(5.5 + 3π)u
+//       ≤ 14.93|t|·u.
+//    4. p̂_i = p_i/|p̃|: error ≤ 3.5u|p̂_i|.  ṽ_j = Σ_{i≠j} p_i m̃_ij: |ṽ_j − v_j| ≤ (u + γ_3)·
+//       Σ_i |p_i||m_ij| ≤ 4u·|p|·S = 4u|v|; D̃ = fl(|p̃|·S̃): relative 2.5u + 5u + u = 8.5u;
+//       ũ_j = ṽ_j/D̃: error ≤ 4u + 9.5u|û_j|.
+//    5. s̃_i = fl(fl(c̃·p̂_i) + fl(s̃n·ũ_i)), with |g'| ≤ 1 and |cos||p̂_i| + |sin||û_i| ≤ 1 as
+//       before: the error is at most
+//         |θ̃ − θ|                                   (argument)          ≤ 14.93|t|u
+//       + |cos|·3.5u|p̂_i| + |sin|·(4u + 9.5u|û_i|)    (step 4)            ≤ 13.5u
+//       + 2u·(|cos||p̂_i| + |sin||û_i|)               (A1d, sin/cos)      ≤ 2u
+//       + 2u·(|cos||p̂_i| + |sin||û_i|)               (2 products, 1 sum) ≤ 2u
+//       = (17.5 + 14.93|t|)u  ≤  (19 + 16|t|)u = cheap_reference_d_bound(t); the slack
+//       (1.5u + 1.07|t|u) covers the second-order terms (< 10³u² ≈ 10^-13 u).
+//   The exactly known cases: S = 0 gives p̂ rounded (3.5u); the exact antipode uses π rounded
+//   to double (error 1.1u < 2u) and û = i·p̂ (3.5u): within the same bound.
+//   Cost: ~85 ns per call against ~350 ns for slerp_reference on the same float inputs (4.1×;
+//   FastAngleTiming.DISABLED_OldVersusNewNanosecondsPerCall in fast_angle_test.cpp, run with
+//   --gtest_also_run_disabled_tests, this 2-core machine under load); the short-arc decision
+//   falls back to the long double (and rarely MPFR) code only for |cos Ω| ≲ 1e-15.
+//
 // USAGE
 //   #include <orientcheck/accuracy/reference.hpp>
 //   using namespace orientcheck::accuracy;
@@ -117,6 +183,9 @@
 //   // s.value ≈ (cos π/8, 0, 0, sin π/8), each component within cheap_reference_bound(0.5L);
 //   // s.omega = π/4 (4D), s.rotation_speed() = π/2 rad per unit t (3D).
 //   const auto hp = slerp_reference_mpfr<40>(p, q, 0.5, orient::Path::shortest);  // 134 bits
+//   // float inputs, double evaluation (bound cheap_reference_d_bound(t), ≤ 3.9e-15):
+//   const SlerpReference<double> d = slerp_reference_d(orient::Quat<float>{1, 0, 0, 0},
+//       orient::Quat<float>{0.70710677f, 0, 0, 0.70710677f}, 0.5f, orient::Path::shortest);
 #pragma once
 
 #include <boost/multiprecision/mpfr.hpp>
@@ -155,6 +224,17 @@ inline long double cheap_reference_bound(long double t) { return (24.0L + 23.0L 
 /// Proven relative bound of SlerpReference<long double>::omega (and of rotation_speed): 16u.
 inline constexpr long double cheap_omega_relative_bound = 16.0L * ld_unit_roundoff;
 
+/// Unit roundoff of double, u = 2^-53 (half its machine epsilon 2^-52).
+inline constexpr double d_unit_roundoff = 0x1p-53;
+
+/// Proven componentwise bound of slerp_reference_d (float inputs, double evaluation) at this t
+/// (see the header comment): (19 + 16·|t|)·2^-53, i.e. ≤ 35·2^-53 ≈ 3.9e-15 for t ∈ [0, 1].
+inline double cheap_reference_d_bound(double t) { return (19.0 + 16.0 * std::fabs(t)) * d_unit_roundoff; }
+
+/// Proven relative bound of SlerpReference<double>::omega from slerp_reference_d (and of
+/// rotation_speed): 12·2^-53.
+inline constexpr double cheap_omega_d_relative_bound = 12.0 * d_unit_roundoff;
+
 /// Precision in bits of Mpfr<Digits10> (Boost rounds decimal digits up: 40 → 134, 34 → 114).
 template <unsigned Digits10>
 inline int mpfr_bits() {
@@ -168,7 +248,8 @@ inline Mpfr<Digits10> mpfr_reference_bound(const Mpfr<Digits10>& t) {
 }
 
 /// The reference slerp and the derived quantities an accuracy metric needs, in scalar R
-/// (long double or Mpfr<D>). See the header comment for definitions and error bounds.
+/// (long double or Mpfr<D>; double from slerp_reference_d). See the header comment for
+/// definitions and error bounds.
 template <class R>
 struct SlerpReference {
   orient::Quat<R> value;  ///< s(t) = slerp(p̂, q̂', t), unit to within the bound
@@ -193,6 +274,7 @@ struct SlerpReference {
  private:
   static R pi_of() {
     if constexpr (std::is_same_v<R, long double>) return 3.141592653589793238462643383279502884L;
+    else if constexpr (std::is_same_v<R, double>) return 3.141592653589793;
     else {
       R x;
       mpfr_const_pi(x.backend().data(), MPFR_RNDN);
@@ -375,6 +457,83 @@ SlerpReference<long double> slerp_reference(const orient::Quat<F>& p, const orie
   out.value = {co * ph[0] + si * uh[0], co * ph[1] + si * uh[1], co * ph[2] + si * uh[2], co * ph[3] + si * uh[3]};
   return out;
 }
+
+/// The double reference for FLOAT inputs (see "DOUBLE REFERENCE FOR FLOAT INPUTS" in the
+/// header comment): the definition and formula of slerp_reference evaluated in double, proven
+/// componentwise bound cheap_reference_d_bound(t) = (19 + 16|t|)·2^-53 under A1d/A2d; Ω to
+/// relative cheap_omega_d_relative_bound; the short-arc sign decided exactly. t must be a
+/// float (another type would be rounded silently: the overload below rejects it).
+inline SlerpReference<double> slerp_reference_d(const orient::Quat<float>& p, const orient::Quat<float>& q, float t,
+                                                orient::Path path) {
+  SlerpReference<double> out;
+  double a[4], b[4];
+  detail::components(p, a);
+  detail::components(q, b);
+  const double td = static_cast<double>(t);
+  if (!detail::usable(a) || !detail::usable(b) || !std::isfinite(td)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.value = {nan, nan, nan, nan};
+    out.omega = nan;
+    out.valid = false;
+    return out;
+  }
+  // Step 0: C = p·q from exact products (float × float fits in 48 bits), and its exact sign.
+  double c = 0, mag = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double pr = a[i] * b[i];  // exact
+    c += pr;
+    mag += std::fabs(pr);
+  }
+  if (path == orient::Path::shortest) {
+    // |c − exact| ≤ γ_3·Σ|a_i b_i| < 2^-51·Σ|a_i b_i|: beyond 2^-50·mag the sign is exact.
+    out.flipped = std::fabs(c) > 0x1p-50 * mag ? c < 0 : detail::decide_flip_ld(a, b, path);
+  }
+  if (out.flipped) {
+    for (double& x : b) x = -x;
+    c = -c;
+  }
+  // Step 1: minors, both products exact, one rounding each.
+  double m[6];
+  for (int k = 0; k < 6; ++k) {
+    const int i = detail::minor_pairs[k][0], j = detail::minor_pairs[k][1];
+    m[k] = a[i] * b[j] - a[j] * b[i];
+  }
+  double s2 = 0, n2 = 0;
+  for (int k = 0; k < 6; ++k) s2 += m[k] * m[k];
+  for (int i = 0; i < 4; ++i) n2 += a[i] * a[i];  // squares exact
+  const double np = std::sqrt(n2);
+  double ph[4], uh[4];
+  for (int i = 0; i < 4; ++i) ph[i] = a[i] / np;
+  if (s2 == 0) {  // exactly parallel (the minors are exact-zero iff the true ones are)
+    if (c > 0) {
+      out.omega = 0;
+      out.value = {ph[0], ph[1], ph[2], ph[3]};
+      return out;
+    }
+    out.antipodal = true;
+    out.omega = 3.141592653589793;
+    uh[0] = -ph[1], uh[1] = ph[0], uh[2] = -ph[3], uh[3] = ph[2];  // i·p̂
+  } else {
+    const double s = std::sqrt(s2);
+    out.omega = std::atan2(s, c);
+    const double dn = np * s;
+    for (int j = 0; j < 4; ++j) {
+      double v = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != j) v += a[i] * detail::minor_at(m, i, j);
+      uh[j] = v / dn;
+    }
+  }
+  const double theta = td * out.omega;
+  const double co = std::cos(theta), si = std::sin(theta);
+  out.value = {co * ph[0] + si * uh[0], co * ph[1] + si * uh[1], co * ph[2] + si * uh[2], co * ph[3] + si * uh[3]};
+  return out;
+}
+
+/// Rejects a t that is not a float (double or long double would be rounded to float silently).
+template <class Tt>
+SlerpReference<double> slerp_reference_d(const orient::Quat<float>& p, const orient::Quat<float>& q, Tt t,
+                                         orient::Path path) = delete;
 
 /// The MPFR reference at Digits10 decimal digits (≥ 106 bits): the same formula with every
 /// operation correctly rounded; bound mpfr_reference_bound<Digits10>(t), unconditional.
