@@ -551,6 +551,53 @@ void certify_refined(const Method& m, StudyResult& r) {
 
 }  // namespace
 
+double approximation_angle_error(const Method& m, long double alpha, long double t) {
+  if (!m.in_long_double) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(approximation_error<LD>(m.in_long_double, alpha, t).first);
+}
+
+double velocity_ratio(const Method& m, long double a, long double t) {
+  if (!m.in_long_double || a < velocity_min_alpha) return std::numeric_limits<double>::quiet_NaN();
+  const LD h = std::ldexp(LD(1), -20);
+  const LD t0 = std::max(LD(0), t - h), t1 = std::min(LD(1), t + h);
+  const Q<LD> q{std::cos(a / 2), 0, 0, std::sin(a / 2)};
+  const Q<LD> id = Q<LD>::identity();
+  const LD v = (angle_to(id, m.in_long_double(id, q, t1)) - angle_to(id, m.in_long_double(id, q, t0))) / (t1 - t0);
+  return static_cast<double>(v / a);
+}
+
+double largest_angle_within(const Method& m, double threshold, int alphas, int ts) {
+  if (!m.in_long_double) return std::numeric_limits<double>::quiet_NaN();
+  const LD pi = 3.141592653589793238462643383279502884L;
+  const auto worst_over_t = [&](LD a) {
+    double w = 0;
+    for (int j = 0; j < ts; ++j) {
+      const double e = approximation_angle_error(m, a, LD(j) / (ts - 1));
+      if (!(e <= w)) w = e;  // NaN propagates as the worst
+    }
+    return w;
+  };
+  // 1/8 of the grid log-spaced in [1e-6, 0.01], the rest uniform in (0.01, pi].
+  std::vector<LD> grid;
+  const int nlog = std::max(2, alphas / 8);
+  for (int i = 0; i < nlog; ++i) grid.push_back(std::exp(std::log(1e-6L) + (std::log(0.01L) - std::log(1e-6L)) * i / (nlog - 1)));
+  for (int i = 1; i <= alphas - nlog; ++i) grid.push_back(0.01L + (pi - 0.01L) * i / (alphas - nlog));
+  LD last_ok = 0;
+  for (const LD a : grid) {
+    if (!(worst_over_t(a) <= threshold)) {
+      LD lo = last_ok, hi = a;  // bisect the crossing
+      while (hi - lo > 1e-6L * hi) {
+        const LD mid = (lo + hi) / 2;
+        if (worst_over_t(mid) <= threshold) lo = mid;
+        else hi = mid;
+      }
+      return static_cast<double>(lo);
+    }
+    last_ok = a;
+  }
+  return static_cast<double>(pi);
+}
+
 std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c) {
   const LD pi = 3.141592653589793238462643383279502884L;
   std::vector<LD> alphas;

@@ -244,6 +244,38 @@ TEST(Search, TheLargestErrorFoundIsCertified) {
   EXPECT_GE(r.certified_upper * (1 + 1e-6), r.metrics.angle.max);
 }
 
+TEST(Profile, VelocityIsConstantForSlerpAndFasterInTheMiddleForNlerp) {
+  // slerp sweeps the angle uniformly: ratio 1 to the central difference's noise (5e-11 at
+  // alpha >= 1e-3, see run_rounding); nlerp at alpha = 180 deg moves fastest in the middle. By
+  // hand: p = 1, q = k are 90 deg apart in 4D; the chord (1 - t) p + t q is at the 4D angle
+  // psi = atan(t / (1 - t)) from p, psi' = 1 / ((1 - t)^2 + t^2) = 2 at t = 1/2, and the 3D angle
+  // is phi = 2 psi: phi' = 4 against alpha = pi, a ratio 4/pi = 1.273 (central difference to 1e-9).
+  for (const long double t : {0.1L, 0.5L, 0.9L}) EXPECT_NEAR(velocity_ratio(method("slerp"), 2.0L, t), 1.0, 1e-9);
+  EXPECT_NEAR(velocity_ratio(method("nlerp"), 3.141592653589793238L, 0.5L), 4 / std::numbers::pi, 1e-9);
+  EXPECT_LT(velocity_ratio(method("nlerp"), 3.141592653589793238L, 0.05L), 1.0);  // slower near the keys
+  EXPECT_TRUE(std::isnan(velocity_ratio(method("nlerp"), 1e-4L, 0.5L)));       // below the measured range
+}
+
+TEST(Profile, LargestAngleWithinAThreshold) {
+  // Exact slerp never exceeds any threshold: pi. nlerp's error is increasing in alpha with its
+  // maximum 0.14223 rad at 180 deg (the closed form above): a threshold just above it gives pi,
+  // one just below gives an angle a little under pi, and smaller thresholds smaller angles.
+  EXPECT_EQ(largest_angle_within(method("slerp"), 1e-12, 256, 33), std::numbers::pi);
+  EXPECT_EQ(largest_angle_within(method("nlerp"), 0.1423, 256, 65), std::numbers::pi);
+  const double a1 = largest_angle_within(method("nlerp"), 0.14, 256, 65);
+  const double a2 = largest_angle_within(method("nlerp"), 0.01, 256, 65);
+  EXPECT_GT(a1, 2.9);
+  EXPECT_LT(a1, std::numbers::pi);
+  EXPECT_LT(a2, a1);
+  // At the returned angle the error is within the threshold, a little beyond it is not.
+  double worst = 0;
+  for (int j = 0; j <= 64; ++j) worst = std::max(worst, approximation_angle_error(method("nlerp"), a2, j / 64.0L));
+  EXPECT_LE(worst, 0.01);
+  double beyond = 0;
+  for (int j = 0; j <= 64; ++j) beyond = std::max(beyond, approximation_angle_error(method("nlerp"), a2 * 1.001, j / 64.0L));
+  EXPECT_GT(beyond, 0.01);
+}
+
 TEST(Samples, AreReproducibleFromSeedAndIndexAlone) {
   const auto a = make_sample<double>(7, 12345), b = make_sample<double>(7, 12345), c = make_sample<double>(8, 12345);
   EXPECT_EQ(a.p.w, b.p.w);

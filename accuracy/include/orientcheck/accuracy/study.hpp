@@ -116,6 +116,24 @@ StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchCon
 template <class T>
 double angle_error_at(const Interp<T>& f, const orient::Quat<T>& p, const orient::Quat<T>& q, const T& t);
 
+/// The exact-arithmetic profile of a method (what the study report plots), from its long double
+/// twin with p = identity and q = the rotation by alpha about z (the error depends only on
+/// (alpha, t): see the approximation study):
+///   approximation_angle_error: the 3D angle between f(p, q, t), normalized, and exact slerp;
+///   velocity_ratio: (d phi / dt) / alpha, phi the rotation angle from p to f (1 for slerp), by
+///     the same central difference as the studies (h = 2^-20; alpha >= 1e-3 rad, else NaN).
+/// Both need m.in_long_double (NaN otherwise).
+double approximation_angle_error(const Method& m, long double alpha, long double t);
+double velocity_ratio(const Method& m, long double alpha, long double t);
+
+/// The largest rotation angle alpha_max in (0, pi] (rad) such that the method's exact-arithmetic
+/// angle error stays <= threshold for every alpha <= alpha_max and t in [0, 1], scanned on a
+/// grid of `alphas` angles (log-spaced below 0.01 rad, then uniform) by `ts` values of t, each
+/// crossing then bisected in alpha to 1e-6 relative (the max over the t grid). 0 if even the
+/// smallest angle exceeds it; pi if it never does. A grid scan: a lower-resolution estimate
+/// than the grid-refined maxima (reported as such).
+double largest_angle_within(const Method& m, double threshold, int alphas = 2048, int ts = 129);
+
 /// The sample of the rounding study with index i: p, q, t in T (exactly what the method gets).
 template <class T>
 struct Sample {
