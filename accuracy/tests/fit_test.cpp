@@ -139,7 +139,7 @@ TEST(FitClosedForm, MatchesOrientsMethodsInMpfr) {
 }
 
 // Antisymmetry in t, which lets the scans use t ∈ (0, ½) only: e(α, 1 − t) = −e(α, t) for every
-// form, in Mp (133 bits: both sides are ~30 operations at 1e-40 relative on O(1) values, so
+// form, in Mp (134 bits: both sides are ~30 operations at 1e-40 relative on O(1) values, so
 // 1e-35 is the bound).
 TEST(FitClosedForm, ErrorIsAntisymmetricInT) {
   const std::vector<Case> cs = cases();

@@ -145,10 +145,10 @@ std::vector<Sample<T>> samples() {
 // ---- accuracy ------------------------------------------------------------------------------------
 
 // The claims are attained: in mpfr100, at the recorded argmax, the error of the real method is
-// the claimed maximum to its 8 digits. The claim is the MPFR (133-bit) value rounded UP to 8
+// the claimed maximum to its 8 digits. The claim is the MPFR (134-bit) value rounded UP to 8
 // significant digits, so claim ≥ error ≥ claim·(1 − 1e-7); the argmax is stored as a long
 // double (the value moves by ≲ |∂e/∂α|·1e-19·α ≈ 1e-21 relative at a boundary peak, and
-// quadratically less at an interior one) and mpfr100 differs from 133 bits by < 1e-35: a lower
+// quadratically less at an interior one) and mpfr100 differs from 134 bits by < 1e-35: a lower
 // margin of 2e-7 covers all of it. The mirror point 1 − t has the same error (symmetry).
 TEST(PolyslerpMpfr, ClaimedMaximaAreAttainedAtTheirArgmax) {
   using T = mpfr100;

@@ -28,7 +28,7 @@
 // (accuracy/src/fit_tool.cpp, fits in accuracy/include/orientcheck/accuracy/fit.hpp): a two-stage
 // minimax fit of the 3D angle error against slerp over all rotations 0..180° and t ∈ [0, 1] in
 // exact arithmetic (stage 1: the minimax E; stage 2: within 1.001·E, the smallest error relative to
-// nlerp's at every angle), each maximum then verified in 133-bit MPFR on a 256 × 127 grid with
+// nlerp's at every angle), each maximum then verified in 134-bit MPFR on a 256 × 127 grid with
 // golden-section refinement of every peak. That file records the command, the settings, the
 // achieved maxima and where they are.
 //

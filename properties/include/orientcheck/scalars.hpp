@@ -11,7 +11,7 @@ namespace orientcheck {
 using mpfr100 = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<100>,
                                               boost::multiprecision::et_off>;
 
-/// Reference values: 40 decimal digits (133 bits), far beyond long double's 64.
+/// Reference values: 40 decimal digits (134 bits), far beyond long double's 64.
 using Reference = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<40>,
                                                 boost::multiprecision::et_off>;
 

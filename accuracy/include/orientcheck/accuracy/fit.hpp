@@ -69,7 +69,7 @@
 //   Kapoulkine forms can make K(1) = 0, and their refits nearly do (full range: K0's K(1) =
 //   9.5e-6, published 6.8e-3; so their refits are also more accurate at small angles).
 //
-// HOW THE VERIFICATION WORKS (verify_max_error). In MPFR (Mp, 40 digits = 133 bits), from the
+// HOW THE VERIFICATION WORKS (verify_max_error). In MPFR (Mp, 40 digits = 134 bits), from the
 // decimal coefficients exactly as written (the strings are parsed in MPFR, as ORIENT_CONSTANT
 // does): a dense grid (default 256 α × 127 t in (0, ½)), then every grid local maximum within
 // refine_fraction (0.9) of the grid maximum is refined by coordinate-wise golden-section search
@@ -115,9 +115,9 @@
 
 namespace orientcheck::accuracy::fit {
 
-/// The MPFR type of every verification: 40 decimal digits = 133 bits, expression templates off
+/// The MPFR type of every verification: 40 decimal digits = 134 bits, expression templates off
 /// (pitfalls.md: `auto` and expression templates dangle). The errors verified are ≥ 1e-12 rad,
-/// so 133 bits leave ≥ 28 significant digits.
+/// so 134 bits leave ≥ 28 significant digits.
 using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<40>,
                                          boost::multiprecision::et_off>;
 
@@ -998,7 +998,7 @@ struct VerifySettings {
 };
 
 struct Verification {
-  L max_error = 0;  ///< the largest refined |e| (rad), computed in MPFR (133 bits) and rounded to long double
+  L max_error = 0;  ///< the largest refined |e| (rad), computed in MPFR (134 bits) and rounded to long double
   L alpha = 0;      ///< where: the 4D half-angle (the rotation angle is 2α) …
   L t = 0;          ///< … and t ∈ (0, ½] (the error at 1 − t is the same, of opposite sign)
   L grid_max = 0;   ///< the largest |e| on the grid nodes (MPFR)
@@ -1013,7 +1013,7 @@ struct Verification {
   double seconds = 0;
   std::string how() const {
     std::ostringstream s;
-    s << "closed form in MPFR (133 bits) on a " << grid_points << "-node grid over (alpha, t in (0, 1/2)), " << refined
+    s << "closed form in MPFR (134 bits) on a " << grid_points << "-node grid over (alpha, t in (0, 1/2)), " << refined
       << " local maxima refined by golden-section search (largest rise over its node " << static_cast<double>(largest_gain)
       << ")";
     return s.str();
@@ -1135,7 +1135,7 @@ inline std::string describe(const FitSettings& f, const VerifySettings& v) {
   s << "fit: long double closed form, grid " << f.alphas << " alpha x " << (f.ts - 1) << " t in (0, 1/2), "
     << f.refine_rounds << " rounds of peak refinement, Gauss-Newton + exchange; stage 2 "
     << (f.tie_break ? "on" : "off") << " (slack " << f.slack << ", " << f.bisections << " bisections); "
-    << "verification: MPFR 133 bits, grid " << v.alphas << " x " << (v.ts - 1) << ", golden-section refinement of every "
+    << "verification: MPFR 134 bits, grid " << v.alphas << " x " << (v.ts - 1) << ", golden-section refinement of every "
     << "local maximum >= " << v.refine_fraction << " of the grid maximum";
   return s.str();
 }

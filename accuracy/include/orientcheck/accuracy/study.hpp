@@ -5,7 +5,7 @@
 //   (α, t) — α the rotation angle between p and q — because the method and slerp are both
 //   equivariant; the formula is scanned on a dense (α, t) grid in long double (ε = 5.4e-20, far
 //   below every error studied), and the largest local maxima are refined by golden-section
-//   search in MPFR (133 bits) to 4 significant digits.
+//   search in MPFR (134 bits) to 4 significant digits.
 // Study "rounding" (sampled, a lower bound): random pairs in float or double — uniform on SO(3)
 //   and stratified by α, with adversarial strata near 0 and near 180° and 4D antipodes — each
 //   against the reference: exact slerp of the normalized inputs in long double (reference.hpp,

@@ -474,7 +474,7 @@ void add_euler_laws(Registry& r) {
       "5.0e-4; asserted >= L - 64 eps. (B, measured) every angle differs by at least 0.2 (outer ones up to pi), "
       "both middle angles in [-1.47, 1.47]: no lower bound is proved; a grid and local search over the class "
       "(the separation depends only on b0 and the differences) found an infimum of about 1.4e-3, at the class "
-      "boundary; asserted > 2e-4, and the case's separation is recomputed in 133-bit MPFR and required > 1e-3, "
+      "boundary; asserted > 2e-4, and the case's separation is recomputed in 134-bit MPFR and required > 1e-3, "
       "so that a failure says whether the backend or the measured class bound is at fault",
       "a separation, not a closeness: L - 64 eps (class A: the two midpoints carry 8 + 8 + 16 eps of rotation "
       "error plus the midpoint sum's rounding, doubled) and 2e-4 (class B: seven times below the measured "
