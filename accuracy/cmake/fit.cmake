@@ -5,7 +5,8 @@
 # registers; the fallback below only serves a build without the core tests.
 
 add_executable(orientcheck-fit ${CMAKE_CURRENT_SOURCE_DIR}/src/fit_tool.cpp)
-target_link_libraries(orientcheck-fit PRIVATE orientcheck::accuracy orientcheck_warnings)
+find_package(nlohmann_json CONFIG REQUIRED)
+target_link_libraries(orientcheck-fit PRIVATE orientcheck::accuracy nlohmann_json::nlohmann_json orientcheck_warnings)
 
 add_executable(accuracy_fit_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/fit_test.cpp)
 target_link_libraries(accuracy_fit_test PRIVATE orientcheck::accuracy orientcheck_warnings GTest::gtest GTest::gtest_main)

@@ -2,10 +2,12 @@
 // the tables (published constants vs refit, polyslerp per degree), and writes the generated
 // header of orient::slerp_polyslerp.
 //
-//   orientcheck-fit [--write PATH] [--max-degree N] [--no-published] [--explore-terms]
+//   orientcheck-fit [--write PATH] [--json PATH] [--max-degree N] [--no-published] [--explore-terms]
 //
 //   --write PATH      write lib/include/orient/polyslerp_coefficients.hpp (the text of
 //                     fit::polyslerp_header) to PATH; the command line is recorded in it
+//   --json PATH       also write every table as JSON, schema orientcheck-fits/1 (accuracy/README.md),
+//                     for the study report; written to PATH.tmp, then renamed
 //   --max-degree N    polyslerp degrees 1..N (default 5); a degree is kept only while its fit
 //                     converged and its verified maximum is within 1 % of the stage-1 lower
 //                     bound (beyond that the fit grid no longer resolves the error: degree 6
@@ -18,21 +20,46 @@
 // Runtime on the 2-core machine: about 30 s (45 s with --explore-terms).
 #include <orientcheck/accuracy/fit.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 namespace fit = orientcheck::accuracy::fit;
 using fit::L;
+using json = nlohmann::ordered_json;
 
 namespace {
 
 double deg(L alpha) { return static_cast<double>(alpha * 360 / orient::pi<L>()); }
 
-void print_published(const fit::FitSettings& fs, const fit::VerifySettings& vs) {
+/// Where a verified maximum is: the rotation angle (degrees; 2 alpha) and t.
+json at(const fit::Verification& v) { return {{"rotation_deg", deg(v.alpha)}, {"t", static_cast<double>(v.t)}}; }
+
+json comparisons_json(const std::vector<fit::Comparison>& rows) {
+  json out = json::array();
+  for (const fit::Comparison& c : rows)
+    out.push_back({{"range", fit::range_name(c.range)},
+                   {"method", c.method},
+                   {"form", c.model.name()},
+                   {"published_coefficients", c.published},
+                   {"published_max", static_cast<double>(c.published_error.max_error)},
+                   {"published_at", at(c.published_error)},
+                   {"refit_coefficients", c.refit.coefficients},
+                   {"refit_max", static_cast<double>(c.refit_error.max_error)},
+                   {"refit_at", at(c.refit_error)},
+                   {"refit_lower", static_cast<double>(c.refit.minimax_lower)},
+                   {"improvement", static_cast<double>(c.improvement())},
+                   {"converged", c.refit.converged}});
+  return out;
+}
+
+void print_published(const fit::FitSettings& fs, const fit::VerifySettings& vs, json& published_json) {
   std::printf("== Published constants vs minimax refit of the same form ==\n");
   std::printf("3D angle error against slerp in exact arithmetic (rad), MPFR-verified maxima; 'at' = (rotation angle,\n"
               "t) of the maximum (also at 1 - t); lower = the refit's stage-1 lower bound; x = published / refit;\n"
@@ -43,6 +70,7 @@ void print_published(const fit::FitSettings& fs, const fit::VerifySettings& vs) 
     std::printf("  %-24s %-12s %-18s %-9s | %-12s %-18s %-12s %-8s %-9s\n", "method", "published", "at (deg, t)", "rel",
                 "refit", "at (deg, t)", "lower", "x", "rel");
     const std::vector<fit::Comparison> rows = fit::compare_published(range, fs, vs);
+    for (json& row : comparisons_json(rows)) published_json.push_back(std::move(row));
     for (const fit::Comparison& c : rows) {
       std::printf("  %-24s %.6Le (%6.2f, %.4Lf) %.3Le | %.6Le (%6.2f, %.4Lf) %.6Le %7.3Lf %.3Le%s\n", c.method.c_str(),
                   c.published_error.max_error, deg(c.published_error.alpha), c.published_error.t,
@@ -88,7 +116,7 @@ void explore_terms(const fit::FitSettings& base) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string write_path;
+  std::string write_path, json_path;
   int max_degree = 5;
   bool published = true, explore = false;
   std::string command = "orientcheck-fit";
@@ -98,6 +126,10 @@ int main(int argc, char** argv) {
     if (a == "--write" && i + 1 < argc) {
       write_path = argv[++i];
       command += " " + write_path;
+    } else if (a == "--json" && i + 1 < argc) {
+      json_path = argv[++i];
+      // The output's file name only: the command printed in a report regenerates it in place.
+      command += " " + std::filesystem::path(json_path).filename().string();
     } else if (a == "--max-degree" && i + 1 < argc) {
       max_degree = std::atoi(argv[++i]);
       command += " " + std::to_string(max_degree);
@@ -106,7 +138,7 @@ int main(int argc, char** argv) {
     } else if (a == "--explore-terms") {
       explore = true;
     } else {
-      std::fprintf(stderr, "usage: orientcheck-fit [--write PATH] [--max-degree N] [--no-published] [--explore-terms]\n");
+      std::fprintf(stderr, "usage: orientcheck-fit [--write PATH] [--json PATH] [--max-degree N] [--no-published] [--explore-terms]\n");
       return 2;
     }
   }
@@ -118,7 +150,8 @@ int main(int argc, char** argv) {
   const fit::VerifySettings vs;
   std::printf("orientcheck-fit: %s\n\n", fit::describe(fs, vs).c_str());
   if (explore) explore_terms(fs);
-  if (published) print_published(fs, vs);
+  json published_json = json::array(), polyslerp_json = json::array();
+  if (published) print_published(fs, vs, published_json);
 
   std::printf("== polyslerp (orientcheck's fit; t' = t + g y (2/3 + y R(u, y))) ==\n");
   std::printf("full-range fit (these coefficients go into the header), verified on full and le90; and the\n"
@@ -144,12 +177,36 @@ int main(int argc, char** argv) {
       break;
     }
     kept.push_back(r);
+    polyslerp_json.push_back({{"degree", n},
+                              {"terms", r.fit.model.size()},
+                              {"full_max", static_cast<double>(r.full.max_error)},
+                              {"full_at", at(r.full)},
+                              {"le90_max", static_cast<double>(r.le90.max_error)},
+                              {"lower", static_cast<double>(r.fit.minimax_lower)},
+                              {"le90_fit_max", static_cast<double>(v90.max_error)},
+                              {"coefficients", r.fit.coefficients}});
   }
   std::printf("  coefficients (full-range fit), R = sum c_ik u^i y^k in (i, k) order:\n");
   for (const fit::PolyslerpResult& r : kept) {
     std::printf("    degree %d:", r.degree);
     for (const std::string& c : r.fit.coefficients) std::printf(" %s", c.c_str());
     std::printf("\n");
+  }
+  if (!json_path.empty()) {
+    const json doc = {{"schema", "orientcheck-fits/1"},
+                      {"command", "build/bin/" + command},
+                      {"settings", fit::describe(fs, vs)},
+                      {"published", published_json},
+                      {"polyslerp", polyslerp_json}};
+    const std::string tmp = json_path + ".tmp";
+    std::ofstream out(tmp);
+    out << doc.dump(1) << "\n";
+    out.close();
+    std::error_code ec;
+    if (!out || (std::filesystem::rename(tmp, json_path, ec), ec)) {
+      std::fprintf(stderr, "orientcheck-fit: cannot write %s\n", json_path.c_str());
+      return 1;
+    }
   }
   if (!write_path.empty()) {
     if (kept.empty()) {
