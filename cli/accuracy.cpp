@@ -215,7 +215,9 @@ json provenance(const AccuracyOptions& o) {
           {"reference_bits", acc::mpfr_bits<acc::reference_digits>()},
           {"cpu", cpu_model()},
           {"libraries", {{"boost", BOOST_LIB_VERSION}, {"mpfr", MPFR_VERSION_STRING}}},
-          {"reference", "rounding: exact slerp of the normalized inputs in long double (64-bit significand); "
+          {"reference", "rounding and search: exact slerp of the normalized inputs, in double for float inputs "
+                        "(componentwise error <= (19 + 16t) 2^-53 proven) and in long double for double inputs "
+                        "(<= (24 + 23t) 2^-64 proven); "
                         "approximation: long double scan, maxima refined in MPFR (" +
                             std::to_string(acc::mpfr_bits<acc::reference_digits>()) + " bits) and enclosed in MPFI; every reported "
                         "maximum certified by an MPFI enclosure"},
@@ -247,7 +249,9 @@ std::string csv_of(const json& results) {
 }
 
 int emit(const AccuracyOptions& o, const json& doc) {
-  const std::string text = doc.dump(1) + "\n";
+  // Compact: the exact state (histograms of every metric) makes an indented file ~3x larger
+  // (16 MB for the default run); the CSV and the study report are the human-readable forms.
+  const std::string text = doc.dump() + "\n";
   if (o.json_path.empty() || o.json_path == "-") std::cout << text;
   else if (!write_atomically(o.json_path, text, "orientcheck accuracy")) return 2;
   if (!o.csv_path.empty() && !write_atomically(o.csv_path, csv_of(doc["results"]), "orientcheck accuracy")) return 2;
@@ -304,7 +308,7 @@ double angle_error_against(const orient::Quat<R>& ref, const orient::Quat<T>& r)
 /// --benchmark: the rounding study's core loop (method + reference + angle error) both ways at
 /// equal sample count, one thread each: with the cheap reference the engine uses (double for
 /// float inputs, long double for double inputs: reference.hpp, with proven bounds),
-/// and with an all-MPFR reference (reference.hpp's slerp_reference_mpfr, 133 bits). Prints
+/// and with an all-MPFR reference (reference.hpp's slerp_reference_mpfr, 134 bits). Prints
 /// checked samples per second, the ratio, and both maxima (they must agree to 3 digits).
 template <class T>
 void benchmark_one(const acc::Method& m, const acc::Interp<T>& f, const std::string& label, std::uint64_t samples,

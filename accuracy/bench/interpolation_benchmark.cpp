@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -331,6 +332,16 @@ int main(int argc, char** argv) {
                  "rotations); t: std::uniform_real_distribution<double>(0, 1); float inputs rounded from the "
                  "doubles; "
               << inputs.negative_dots << " of " << batch_size << " pairs have p.q < 0 as generated";
+  // The command that regenerates this output, with the output file's name only (a report that
+  // prints it sits beside the file).
+  std::string command = "build/bin/orientcheck-bench";
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    const std::string out_flag = "--benchmark_out=";
+    if (a.rfind(out_flag, 0) == 0) a = out_flag + std::filesystem::path(a.substr(out_flag.size())).filename().string();
+    command += " " + a;
+  }
+  benchmark::AddCustomContext("orientcheck_command", command);
   benchmark::AddCustomContext("orientcheck_cpu", cpu_model());
   benchmark::AddCustomContext("orientcheck_caches", cache_sizes() + " (glibc sysconf)");
   benchmark::AddCustomContext("orientcheck_compiler", ORIENTCHECK_BENCH_COMPILER);
