@@ -3,7 +3,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
-add_executable(orientcheck main.cpp conformance.cpp accuracy.cpp)
+add_executable(orientcheck main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp)
 target_link_libraries(orientcheck PRIVATE orientcheck_backends orientcheck_core_catalogues CLI11::CLI11 fmt::fmt
                                           nlohmann_json::nlohmann_json orientcheck_accuracy_engine orientcheck_warnings)
 # The compiler flags of this build, for the accuracy JSON's provenance.
@@ -14,7 +14,19 @@ target_compile_definitions(orientcheck PRIVATE
 # inlines CLI11's option parsing (basic_string.h:234, _M_dataplus._M_p): not our code and not a
 # real null pointer; the rest of the warning set stays.
 # (a source property, so that it comes after the warning set's -Wnull-dereference).
-set_source_files_properties(main.cpp conformance.cpp accuracy.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+
+# The report's plots and text from small inputs (plots rendered by gnuplot when present; label accuracy).
+add_executable(report_plots_test tests/report_plots_test.cpp report_plots.cpp)
+target_link_libraries(report_plots_test PRIVATE orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
+                                                GTest::gtest_main orientcheck_warnings)
+gtest_discover_tests(report_plots_test PROPERTIES LABELS accuracy)
+add_executable(report_tables_test tests/report_tables_test.cpp report_tables.cpp)
+target_link_libraries(report_tables_test PRIVATE orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
+                                                 orientcheck_warnings GTest::gtest_main)
+set_source_files_properties(tests/report_plots_test.cpp tests/report_tables_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+gtest_discover_tests(report_tables_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
 
 # The small conformance run of CTest label conformance: every backend and property at 20 cases,
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.

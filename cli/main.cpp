@@ -1,6 +1,7 @@
 // orientcheck — the command line of the suite (build/bin/orientcheck).
 //   orientcheck conformance [options]   the property catalogue on every library (cli/conformance.cpp)
 //   orientcheck accuracy [options]      the accuracy engine (cli/accuracy.cpp); accuracy merge FILES...
+//   orientcheck report [options]        the study report from their results (cli/report.cpp)
 // Exit codes: 0 success, 1 orient's own core failed, 2 usage or I/O error.
 #include <CLI/CLI.hpp>
 
@@ -8,6 +9,7 @@
 
 #include "accuracy.hpp"
 #include "conformance.hpp"
+#include "report.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"orientcheck: property-based verification and accuracy study of 3D orientation code"};
@@ -15,6 +17,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   orientcheck::cli::add_conformance_command(app, exit_code);
   orientcheck::cli::add_accuracy_command(app, exit_code);
+  orientcheck::cli::add_report_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
