@@ -59,6 +59,19 @@ int run_report(const ReportOptions& o) {
   in.study_command = o.study_command;
   in.out_dir = o.out_dir;
   in.final_dir = o.final_dir.empty() ? o.out_dir : o.final_dir;
+  // The inputs' commands record no output location (or only a file name): printed in the report
+  // they must write where the report reads, so the location is added here.
+  {
+    const std::string& f = in.final_dir;
+    const auto replace = [](std::string& s, const std::string& from, const std::string& to) {
+      const auto at = s.find(from);
+      if (at != std::string::npos) s.replace(at, from.size(), to);
+    };
+    in.accuracy_command += " --json " + f + "/accuracy.json --csv " + f + "/accuracy.csv";
+    if (f != "reports") in.conformance_command += " --out-dir " + f;
+    replace(in.bench_command, "--benchmark_out=bench.json", "--benchmark_out=" + f + "/bench.json");
+    replace(in.fits_command, "--json fits.json", "--json " + f + "/fits.json");
+  }
   // The command that regenerates the report where it will be read: its inputs sit beside it
   // (scripts/study puts them there).
   const std::string& f = in.final_dir;
