@@ -3,9 +3,17 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
-add_executable(orientcheck main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp)
+find_package(toml11 CONFIG REQUIRED)
+# The gate is a library: orientcheck's CLI links it, and so does a user's gate executable
+# (orientcheck_add_conformance in the installed package).
+add_library(orientcheck_gate STATIC gate.cpp)
+target_include_directories(orientcheck_gate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(orientcheck_gate PUBLIC orientcheck_accuracy_engine orientcheck_core_catalogues CLI11::CLI11
+                                       PRIVATE fmt::fmt toml11::toml11 orientcheck_warnings)
+
+add_executable(orientcheck main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp)
 target_link_libraries(orientcheck PRIVATE orientcheck_backends orientcheck_core_catalogues CLI11::CLI11 fmt::fmt
-                                          nlohmann_json::nlohmann_json orientcheck_accuracy_engine orientcheck_warnings)
+                                          nlohmann_json::nlohmann_json orientcheck_accuracy_engine orientcheck_gate orientcheck_warnings)
 # The compiler flags of this build, for the accuracy JSON's provenance.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ORIENTCHECK_BUILD_TYPE_UPPER)
 target_compile_definitions(orientcheck PRIVATE
@@ -14,7 +22,7 @@ target_compile_definitions(orientcheck PRIVATE
 # inlines CLI11's option parsing (basic_string.h:234, _M_dataplus._M_p): not our code and not a
 # real null pointer; the rest of the warning set stays.
 # (a source property, so that it comes after the warning set's -Wnull-dereference).
-set_source_files_properties(main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp
+set_source_files_properties(main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp gate.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # The report's plots and text from small inputs (plots rendered by gnuplot when present; label accuracy).
@@ -27,6 +35,14 @@ target_link_libraries(report_tables_test PRIVATE orientcheck_accuracy_engine fmt
                                                  orientcheck_warnings GTest::gtest_main)
 set_source_files_properties(tests/report_plots_test.cpp tests/report_tables_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 gtest_discover_tests(report_tables_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
+
+# The gate's contract (label gate, cmake/CheckGate.cmake): malformed budgets exit 2 naming file and
+# line, a planted violation exits 1 first in the summary and in valid JUnit XML, diff reports a
+# planted regression. The gate on orientcheck itself (reports/budgets.toml) is a step of .ci/run.
+add_test(NAME gate_contract
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gate-contract -P ${PROJECT_SOURCE_DIR}/cmake/CheckGate.cmake)
+set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300)
 
 # The small conformance run of CTest label conformance: every backend and property at 20 cases,
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
