@@ -3,6 +3,7 @@
 // column count, and missing data (a NaN maximum, a method without a benchmark row, no drift, no
 // findings) is written as such instead of crashing.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -136,11 +137,17 @@ int pipes(const std::string& line) {
 class ReportTables : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / "orientcheck_report_tables_test";
+    // One directory per process: CTest runs each test of this suite as its own process, in
+    // parallel, and each one writes the suite's fixture.
+    dir_ = std::filesystem::temp_directory_path() / ("orientcheck_report_tables_test_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     const std::vector<Plot> plots = {{"heatmap_nlerp", "heatmap", "nlerp", "exact arithmetic", "gnuplot plots/heatmap_nlerp.gp"},
                                      {"heatmap_slerp", "heatmap", "slerp", "exact arithmetic", "gnuplot plots/heatmap_slerp.gp"}};
     for (const char* run : {"a", "b"}) orientcheck::cli::write_report(inputs((dir_ / run).string()), plots);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
   }
   static std::filesystem::path dir_;
 };
