@@ -66,3 +66,7 @@ endif()
 if(TARGET orientcheck_backends AND TARGET orientcheck_accuracy_engine)
   add_subdirectory(cli)
 endif()
+
+# `cmake --install`, the CMake package for other projects, and the test that builds examples/
+# against an installed copy (cmake/examples.cmake, which includes cmake/install.cmake).
+include(cmake/examples.cmake)

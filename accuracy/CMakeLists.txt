@@ -2,7 +2,8 @@
 # references (Boost.Multiprecision MPFR, MPFI for certified enclosures). CTest label: accuracy.
 add_library(orientcheck_accuracy INTERFACE)
 add_library(orientcheck::accuracy ALIAS orientcheck_accuracy)
-target_include_directories(orientcheck_accuracy INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(orientcheck_accuracy INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                       $<INSTALL_INTERFACE:include>)
 target_link_libraries(orientcheck_accuracy INTERFACE orient::core orientcheck_multiprecision)
 
 # Each part of the engine adds its own tests (and sources) in accuracy/cmake/<part>.cmake.

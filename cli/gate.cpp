@@ -457,6 +457,15 @@ int run_gate(const GateOptions& o, const std::vector<BackendCatalogue>& backends
     Sweep sweep(b);
     for (const AccuracyBudget& a : b.accuracy) {
       const acc::StudyResult& r = sweep.result(method_named(a.method), a.precision, a.range);
+      const acc::Statistic& measured = a.metric == "ulp_max"              ? r.metrics.ulp
+                                       : a.metric == "norm_error_max"     ? r.metrics.norm
+                                       : a.metric == "velocity_error_max" ? r.metrics.velocity
+                                       : a.metric == "endpoint_error_max" ? r.metrics.endpoint
+                                                                          : r.metrics.angle;
+      if (measured.count == 0 && measured.nan_count == 0)
+        throw std::runtime_error(fmt::format("{}:{}: {} is not measured for {} {} (e.g. no angular velocity without an "
+                                             "exact-arithmetic twin, no ulps in exact arithmetic): remove the budget",
+                                             o.budgets, a.line, a.metric, a.method, a.precision));
       const double v = metric_value(r, a.metric);
       Check c{"accuracy", fmt::format("{} {} {} {}", a.method, a.precision, a.range, a.metric), Check::Verdict::pass, ""};
       if (!(v <= a.max)) {

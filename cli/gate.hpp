@@ -14,6 +14,7 @@
 // catalogue of the user's adapter.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 

@@ -14,9 +14,17 @@ target_link_libraries(orientcheck_core_catalogues PUBLIC orientcheck_properties 
 add_library(orientcheck::properties ALIAS orientcheck_properties)
 target_include_directories(orientcheck_properties PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(orientcheck_properties PUBLIC orient::core orientcheck_multiprecision rapidcheck)
 target_link_libraries(orientcheck_properties PRIVATE orientcheck_warnings)
+
+# orientcheck::catalogue: what a user's adapter needs to instantiate the whole catalogue with
+# make_backend_catalogue<B>() (instantiate_backend.hpp): the headers and the generators. Exported
+# by the installed package (cmake/install.cmake).
+add_library(orientcheck_catalogue INTERFACE)
+add_library(orientcheck::catalogue ALIAS orientcheck_catalogue)
+target_link_libraries(orientcheck_catalogue INTERFACE orientcheck_properties)
 
 add_executable(core_properties_test tests/core_properties_test.cpp)
 target_link_libraries(core_properties_test PRIVATE orientcheck_core_catalogues orientcheck_warnings GTest::gtest)
