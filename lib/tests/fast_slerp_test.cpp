@@ -1,6 +1,6 @@
 // Tests of orient/fast_slerp.hpp, for every scalar type.
 //
-// Accuracy bounds. fast-slerp.md gives the methods' formulas and coefficients but no accuracy
+// Accuracy bounds. docs/references/fast-slerp.md gives the methods' formulas and coefficients but no accuracy
 // figures, and no accuracy claim from the original sources is recorded in this repository, so
 // every bound below is MEASURED: the method evaluated in mpfr100 (100 digits, so rounding is
 // irrelevant and only the approximation error remains) on a 401 × 401 grid of the 4D angle

@@ -1,9 +1,9 @@
 // orient/fast_slerp.hpp — published fast approximations of slerp, transcribed exactly.
 //
-// Source of every formula and coefficient: ../shared/reference/fast-slerp.md, which collects
+// Source of every formula and coefficient: docs/references/fast-slerp.md, which collects
 // them from the original authors' public sources (cited per function below).
 //
-// Notation (as in fast-slerp.md): p, q unit quaternions, ca = p·q, d = |ca|, α = acos(d) the
+// Notation (as in docs/references/fast-slerp.md): p, q unit quaternions, ca = p·q, d = |ca|, α = acos(d) the
 // 4D half-angle (the 3D rotation between p and q is 2α), t ∈ [0, 1]. Every method applies the
 // shortest path itself (the caller passes q or −q, either works): the weight on q is negated
 // when ca < 0, which is the same as interpolating toward q' = −q. Every method is
@@ -25,7 +25,7 @@
 // "Measured accuracy" below: the largest 3D rotation angle (radians) between the normalized
 // result and exact slerp over all pairs the shortest path produces (3D rotations 0°..180°) and
 // t ∈ [0, 1], evaluated in 100-digit MPFR on a 401 × 401 grid (lib/tests/fast_slerp_test.cpp,
-// which checks these bounds in every scalar type). fast-slerp.md records no published accuracy
+// which checks these bounds in every scalar type). docs/references/fast-slerp.md records no published accuracy
 // figures, so these are orientcheck's own measurements. For comparison, nlerp: 0.142 rad.
 #pragma once
 
@@ -57,7 +57,7 @@ inline T blow_warp(const T& t, const T& d, const T& a, const T& k_max) {
 }
 }  // namespace detail
 
-/// Jonathan Blow, "Hacking Quaternions", Game Developer, March 2002 (fast-slerp.md §2), with the
+/// Jonathan Blow, "Hacking Quaternions", Game Developer, March 2002 (docs/references/fast-slerp.md §2), with the
 /// constants printed in the article, A = 0.7878088, K = 0.5069269:
 ///   k = K·(1 − A·d)²,   t' = 2k·t³ − 3k·t² + (1+k)·t,   result = nlerp(p, q', t').
 /// t' is evaluated directly for all t (the article gives no symmetric evaluation), so
@@ -73,7 +73,7 @@ inline Quat<T> slerp_blow_article(const Quat<T>& p, const Quat<T>& q, const T& t
   return detail::weighted_nlerp(p, q, ca, tp);
 }
 
-/// Jonathan Blow's published sample code for "Hacking Quaternions" (fast-slerp.md §2), with its
+/// Jonathan Blow's published sample code for "Hacking Quaternions" (docs/references/fast-slerp.md §2), with its
 /// constants ATTENUATION A = 0.82279687 and WORST_CASE_SLOPE K = 0.58549219 and its symmetric
 /// evaluation:
 ///   counter_warp(t) = t·(k·t·(2t − 3) + 1 + k),  k = K·(1 − A·d)²,  d = p·q' = |ca|,
@@ -94,7 +94,7 @@ inline Quat<T> slerp_blow_code(const Quat<T>& p, const Quat<T>& q, const T& t) {
   return detail::weighted_nlerp(p, q, ca, tp);
 }
 
-/// Which published coefficients the Kapoulkine methods use (fast-slerp.md §3).
+/// Which published coefficients the Kapoulkine methods use (docs/references/fast-slerp.md §3).
 enum class KapoulkineCoefficients {
   post,      ///< the short coefficients printed in the blog posts (6 significant digits)
   notebook,  ///< the full-precision fit from the author's notebook (≈ 16 digits)
@@ -119,7 +119,7 @@ inline T kapoulkine_k0(const T& d) {
   }
 }
 
-/// K = A(d)·(t − ½)² + B(d) with A cubic and B quadratic in d (signs as in fast-slerp.md:
+/// K = A(d)·(t − ½)² + B(d) with A cubic and B quadratic in d (signs as in docs/references/fast-slerp.md:
 /// the odd powers are subtracted), Horner form: A = a0 − d·(a1 − d·(a2 − d·a3)),
 /// B = b0 − d·(b1 − d·b2).
 template <class T>
@@ -132,7 +132,7 @@ inline T kapoulkine_k12(const T& d, const T& t, const T& a0, const T& a1, const 
 }
 }  // namespace detail
 
-/// Arseny Kapoulkine, "Approximating slerp" (2015), method K0 ("fnlerp"), fast-slerp.md §3:
+/// Arseny Kapoulkine, "Approximating slerp" (2015), method K0 ("fnlerp"), docs/references/fast-slerp.md §3:
 ///   K = 0.931872 − 1.25654·d + 0.331442·d²   (C = post; C = notebook: 0.9318715216714115,
 ///                                             1.2565373635681034, 0.3314415124580582)
 ///   t' = t + K·t·(t − ½)·(t − 1),
@@ -148,7 +148,7 @@ inline Quat<T> slerp_kapoulkine_k0(const Quat<T>& p, const Quat<T>& q, const T& 
 }
 
 /// Arseny Kapoulkine, "Approximating slerp" (2015) / "Optimizing slerp" (2016), method K1
-/// (fast-slerp.md §3): as K0 with K = A1·(t − ½)² + B1,
+/// (docs/references/fast-slerp.md §3): as K0 with K = A1·(t − ½)² + B1,
 ///   A1 = 1.0615 − 2.97792·d + 2.89199·d² − 0.983735·d³
 ///        (notebook: 1.0614955141127433, 2.977916060065289, 2.8919879808130133, 0.9837346974152782)
 ///   B1 = 0.853322 − 1.07504·d + 0.225676·d²
@@ -172,7 +172,7 @@ inline Quat<T> slerp_kapoulkine_k1(const Quat<T>& p, const Quat<T>& q, const T& 
   return detail::kapoulkine_finish(p, q, ca, t, k);
 }
 
-/// Arseny Kapoulkine, "Optimizing slerp" (2016), method K2 ("onlerp"), fast-slerp.md §3: as K0
+/// Arseny Kapoulkine, "Optimizing slerp" (2016), method K2 ("onlerp"), docs/references/fast-slerp.md §3: as K0
 /// with K = A2·(t − ½)² + B2,
 ///   A2 = 1.0904 − 3.2452·d + 3.55645·d² − 1.43519·d³
 ///        (notebook: 1.090396913602512, 3.2451999891023524, 3.556454779847742, 1.4351868917790611)
@@ -197,7 +197,7 @@ inline Quat<T> slerp_kapoulkine_k2(const Quat<T>& p, const Quat<T>& q, const T& 
   return detail::kapoulkine_finish(p, q, ca, t, k);
 }
 
-/// Which table of Eberly's λ_n (the factor on the last series term) to use (fast-slerp.md §4).
+/// Which table of Eberly's λ_n (the factor on the last series term) to use (docs/references/fast-slerp.md §4).
 enum class EberlyLambda {
   paper2011,    ///< the JGT 2011 paper and code ("onePlusMu")
   revised2023,  ///< the revised Geometric Tools table (2023), fitted for α ∈ [0, π/2]
@@ -306,7 +306,7 @@ inline Quat<T> eberly_combine(const EberlyCoefficients<T, N>& c, const Quat<T>& 
 }  // namespace detail
 
 /// David Eberly, "A Fast and Accurate Algorithm for Computing SLERP", Journal of Graphics, GPU,
-/// and Game Tools 15(3), 2011 (fast-slerp.md §4): no trigonometry, no division and NO
+/// and Game Tools 15(3), 2011 (docs/references/fast-slerp.md §4): no trigonometry, no division and NO
 /// normalization (the result is used as is; its norm is 1 only to within the approximation
 /// error). With x = d = |ca| = cos α and y = 1 − x, sin(tα)/sin α is estimated by the first
 /// N terms of its series in y, the last one scaled by λ_N:
@@ -332,7 +332,7 @@ inline Quat<T> slerp_eberly(const Quat<T>& p, const Quat<T>& q, const T& t) {
 }
 
 /// Eberly's estimate on the restricted range α ∈ [0, π/4] with midpoint reduction (Geometric
-/// Tools' "R" variant, fast-slerp.md §4), N = 1..12 with the "R" λ table. The halfway point of
+/// Tools' "R" variant, docs/references/fast-slerp.md §4), N = 1..12 with the "R" λ table. The halfway point of
 /// the arc is computed exactly (to rounding) first,
 ///   cos(α/2) = √((1 + x)/2),   h = (p + q')/(2·cos(α/2))   (|p + q'| = 2 cos(α/2)),
 /// and the estimate is applied on the half arc that contains t, whose angle α/2 ≤ π/4:
@@ -357,7 +357,7 @@ inline Quat<T> slerp_eberly_restricted(const Quat<T>& p, const Quat<T>& q, const
 }
 
 /// The seed's slide 46, transcribed literally — KNOWN-DEFECTIVE, kept so that the property
-/// suite can flag it (fast-slerp.md §2):
+/// suite can flag it (docs/references/fast-slerp.md §2):
 ///   f = 1 − 0.7878088·cosAlpha;  k = 0.5069269;  f *= f;  k *= f;
 ///   b = 2k;  c = −3k;  d = 1 + k;  t' = t·(b·t + c) + d;   result = nlerp(p, q, t', shortest).
 /// The last line omits Blow's final multiplication by t: it computes 2k·t² − 3k·t + 1 + k

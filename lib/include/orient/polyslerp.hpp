@@ -1,7 +1,7 @@
 // orient/polyslerp.hpp — "polyslerp": nlerp with a polynomial correction of t in (t, d), fitted by
 // orientcheck.
 //
-// After Thomas Busser, "PolySlerp", Game Developer, February 2004 (fast-slerp.md §5), whose
+// After Thomas Busser, "PolySlerp", Game Developer, February 2004 (docs/references/fast-slerp.md §5), whose
 // coefficients are not publicly available. THIS IS orientcheck's OWN approximation of the same
 // kind (a polynomial time warp in t and d = p·q' before a normalized lerp), with orientcheck's
 // form and orientcheck's fitted coefficients; it is not Busser's method and must not be cited as

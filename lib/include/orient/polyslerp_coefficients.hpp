@@ -8,7 +8,7 @@
 //   result = normalize((1 − t')·p + t'·q'),  q' the shortest-path q.
 // c_ik in the order (i, k) lexicographic; 21 significant digits (they parse back to the fitted
 // long double exactly). orientcheck's own fit of a Busser-style polynomial slerp (Busser's
-// coefficients are not public, fast-slerp.md §5).
+// coefficients are not public, docs/references/fast-slerp.md §5).
 //
 // How (accuracy/include/orientcheck/accuracy/fit.hpp): minimax of the 3D rotation-angle error against
 // exact slerp over the FULL range (rotations 0..180°, t ∈ [0, 1]), in exact arithmetic (the closed

@@ -8,7 +8,7 @@
 //
 // Multiprecision note: orient never stores a scalar expression in `auto`; every intermediate is
 // a named T. With Boost.Multiprecision's expression templates (et_on) `auto` would capture a
-// dangling expression object (see ../shared/reference/pitfalls.md). The wrappers return T, so an
+// dangling expression object (see docs/references/pitfalls.md). The wrappers return T, so an
 // expression template never leaves this header.
 #pragma once
 

@@ -1,7 +1,7 @@
 // orientcheck/generators.hpp — RapidCheck generators for orient's types, aimed at where
 // rotation code breaks.
 //
-// Design (see ../shared/reference/pitfalls.md on RapidCheck's double generator):
+// Design (see docs/references/pitfalls.md on RapidCheck's double generator):
 // - Every real number comes from integer generators mapped to T (bit patterns for float and
 //   double, so every float is reachable; sign/exponent/mantissa integers for other types), so
 //   shrinking works: integers shrink towards 0, which maps to simple values (0, 1, identity).

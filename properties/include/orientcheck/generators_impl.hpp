@@ -3,7 +3,7 @@
 // type the catalogue runs in (RapidCheck generator templates are expensive to compile: doing it
 // once per type instead of once per test file keeps the build fast).
 //
-// Design (see ../shared/reference/pitfalls.md on RapidCheck's double generator):
+// Design (see docs/references/pitfalls.md on RapidCheck's double generator):
 // - Every real number comes from integer generators mapped to T (bit patterns for float and
 //   double, so every float is reachable; sign/exponent/mantissa integers for other types), so
 //   shrinking works: integers shrink towards 0, which maps to simple values (0, 1, identity).

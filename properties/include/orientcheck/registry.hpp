@@ -80,7 +80,7 @@ struct Outcome {
 
 /// Run parameters: RapidCheck's configuration (RC_PARAMS) with orientcheck's default of 1000
 /// cases per property when RC_PARAMS does not set max_success, and max_size capped at 100
-/// (beyond it this RapidCheck version performs an undefined 65-bit shift; pitfalls.md).
+/// (beyond it this RapidCheck version performs an undefined 65-bit shift; docs/references/pitfalls.md).
 inline rc::detail::TestParams run_params() {
   rc::detail::TestParams params = rc::detail::configuration().testParams;
   const char* env = std::getenv("RC_PARAMS");

@@ -17,7 +17,7 @@
 // RANGES. Range::full: α ∈ [0, π/2] (d ∈ [0, 1], rotations up to 180°). Range::le90: α ∈ [0, π/4]
 // (d ≥ cos 45°, rotations up to 90°). Each range is fitted separately.
 //
-// FORMS (coefficient vectors in the order listed; the published conventions of fast-slerp.md, so
+// FORMS (coefficient vectors in the order listed; the published conventions of docs/references/fast-slerp.md, so
 // published constants are entered exactly as printed):
 //   Form::blow            {A, K}:  k = K(1 − A·d)², t' = t + 2k·g(t)   (= Blow's 2k t³ − 3k t² + (1+k) t)
 //   Form::kapoulkine_k0   {c0, c1, c2}:  K = c0 − c1·d + c2·d², t' = t + K·g(t)
@@ -25,7 +25,7 @@
 //                                           + (b0 − b1 d + b2 d²),  t' = t + K·g(t)   (K1 and K2)
 //   Form::polyslerp       {c_ik}:  t' = t + g(t)·y·(2/3 + y·R(u, y)),  R = Σ c_ik·uⁱ·yᵏ
 // with h = t − ½, g(t) = t·(t − ½)·(t − 1), u = (2t − 1)² ∈ [0, 1], y = 1 − d ∈ [0, 1].
-// Why this polyslerp form (fast-slerp.md §5: Busser's coefficients are not public, so this is
+// Why this polyslerp form (docs/references/fast-slerp.md §5: Busser's coefficients are not public, so this is
 // orientcheck's own polynomial of the same kind, labelled as such):
 //   g(0) = g(1) = 0: the endpoints are exact; g(1 − t) = −g(t) and u(1 − t) = u(t): the symmetry
 //   t'(1 − t) = 1 − t'(t) holds exactly in exact arithmetic, so the method is reversible;
@@ -116,7 +116,7 @@
 namespace orientcheck::accuracy::fit {
 
 /// The MPFR type of every verification: 40 decimal digits = 134 bits, expression templates off
-/// (pitfalls.md: `auto` and expression templates dangle). The errors verified are ≥ 1e-12 rad,
+/// (docs/references/pitfalls.md: `auto` and expression templates dangle). The errors verified are ≥ 1e-12 rad,
 /// so 134 bits leave ≥ 28 significant digits.
 using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<40>,
                                          boost::multiprecision::et_off>;
@@ -354,7 +354,7 @@ inline orient::Quat<T> interpolate(const Model& m, const std::vector<T>& c, cons
   return normalized(T(T(1) - tp) * p + (ca < T(0) ? T(-tp) : tp) * q);
 }
 
-// ---- published constants (fast-slerp.md, exactly as printed) ------------------------------------------
+// ---- published constants (docs/references/fast-slerp.md, exactly as printed) ------------------------------------------
 
 inline Coefficients published_blow_article() { return {"0.7878088", "0.5069269"}; }
 inline Coefficients published_blow_code() { return {"0.82279687", "0.58549219"}; }
@@ -1169,7 +1169,7 @@ inline std::string polyslerp_header(const std::vector<PolyslerpResult>& results,
        "//   result = normalize((1 − t')·p + t'·q'),  q' the shortest-path q.\n"
        "// c_ik in the order (i, k) lexicographic; 21 significant digits (they parse back to the fitted\n"
        "// long double exactly). orientcheck's own fit of a Busser-style polynomial slerp (Busser's\n"
-       "// coefficients are not public, fast-slerp.md §5).\n"
+       "// coefficients are not public, docs/references/fast-slerp.md §5).\n"
        "//\n"
        "// How (accuracy/include/orientcheck/accuracy/fit.hpp): minimax of the 3D rotation-angle error against\n"
        "// exact slerp over the FULL range (rotations 0..180°, t ∈ [0, 1]), in exact arithmetic (the closed\n"

@@ -25,7 +25,7 @@
 namespace orientcheck::accuracy {
 
 /// The MPFR type of refinements and references: reference_digits decimal digits (precision.hpp:
-/// 40 = 134 bits by default, >= the 113 of binary128), expression templates off (pitfalls.md).
+/// 40 = 134 bits by default, >= the 113 of binary128), expression templates off (docs/references/pitfalls.md).
 using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<reference_digits>,
                                          boost::multiprecision::et_off>;
 /// The MPFI interval of the same precision (certify.hpp's Mpi<reference_digits>).

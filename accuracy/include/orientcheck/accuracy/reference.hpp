@@ -208,7 +208,7 @@ static_assert(std::numeric_limits<double>::digits == 53 && std::numeric_limits<f
 #error "reference.hpp: the exact products of doubles need double arithmetic without extended evaluation"
 #endif
 
-/// MPFR number with Digits10 decimal digits, expression templates off (pitfalls.md).
+/// MPFR number with Digits10 decimal digits, expression templates off (docs/references/pitfalls.md).
 /// Mpfr<40> (134 bits) is the same type as orientcheck::Reference and accuracy::Mp.
 template <unsigned Digits10 = 40>
 using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<Digits10>,
