@@ -199,6 +199,16 @@ struct AssimpBackend {
             {"rotation_between", "aiMatrix3x3t::FromToMatrix + aiQuaterniont(const aiMatrix3x3t&) "
                                  "(inputs normalized by orient::normalized)"}};
   }
+
+  /// The conventions assimp documents that differ from orient's (backend.hpp, DeclaredConvention):
+  /// none. Considered (paths relative to /usr/include/assimp) and not declared:
+  /// Decompose(scaling, axis, angle, position) ("Receives the output rotation axis.",
+  /// matrix4x4.h:168: its angle 2 acos(w) in [0, 2pi] and its zero axis for the identity are not
+  /// documented); Decompose(scaling, rotation, position) ("Receives the output rotation as a Euler
+  /// angles.", matrix4x4.h:158: no ranges documented; the lock comment "Set angle around oX to 0."
+  /// at matrix4x4.inl:457 is orient's choice too); FromToMatrix (matrix3x3.h:149-156: nothing on
+  /// antiparallel input).
+  static std::vector<DeclaredConvention> declared_conventions() { return {}; }
 };
 
 // Euler conventions. Established NUMERICALLY (/tmp program, not kept): 50 random angle triples

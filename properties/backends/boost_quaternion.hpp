@@ -130,6 +130,12 @@ struct BoostQuaternionBackend {
             {"rotate_sandwich", "boost::math::operator*(quaternion, quaternion), operator/(quaternion, quaternion)"},
             {"from_rotation_vector", "boost::math::exp(quaternion) of (0, r/2)"}};
   }
+
+  /// The conventions Boost documents that differ from orient's (backend.hpp, DeclaredConvention):
+  /// none. Boost's quaternion has no axis-angle, Euler angles, log or rotation between vectors,
+  /// and its inverse 1 / q is a true division (quaternion.hpp:426-437), so no key of backend.hpp
+  /// applies.
+  static std::vector<DeclaredConvention> declared_conventions() { return {}; }
 };
 
 }  // namespace orientcheck::backends

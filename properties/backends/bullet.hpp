@@ -263,6 +263,22 @@ struct BulletBackend {
 #endif
     return f;
   }
+
+  /// The conventions Bullet documents that differ from orient's (backend.hpp, DeclaredConvention),
+  /// each with its header line (relative to /usr/include). Considered and not declared, because
+  /// Bullet does not document them or they do not differ from orient's: inverse() being the
+  /// conjugate (documented only as "Return the inverse of this quaternion", btQuaternion.h:496);
+  /// getAxis()'s (1, 0, 0) near the identity ("// Arbitrary", btQuaternion.h:491: orient's axis at
+  /// the identity too); shortestArcQuat's "just pick any vector that is orthogonal to v0"
+  /// (btQuaternion.h:949: any half turn about an axis ⟂ v0 is what orient's contract accepts); the
+  /// Euler getters (no range or lock handling documented, btQuaternion.h:157-160,
+  /// btMatrix3x3.h:522-525, 548-552).
+  static std::vector<DeclaredConvention> declared_conventions() {
+    return {{"axis_angle.angle_range",
+             "getAngle() = 2 acos(w) returns the angle in [0, 2pi]: q and -q give t and 2pi - t",
+             "bullet/LinearMath/btQuaternion.h:467: Return the angle [0, 2Pi] of rotation represented by this "
+             "quaternion"}};
+  }
 };
 
 // Euler conventions. Each mapping was established numerically, in float and in double (throwaway

@@ -237,6 +237,16 @@ struct CglmBackend {
             {"to_axis_angle", "glm_quat_axis, glm_quat_angle"},
             {"rotation_between", "glm_quat_from_vecs (inputs normalized by orient::normalized)"}};
   }
+
+  /// The conventions cglm documents that differ from orient's (backend.hpp, DeclaredConvention):
+  /// none. Considered (paths relative to /usr/include/cglm) and not declared: glm_quat_angle
+  /// ("returns angle of quaternion", quat.h:393: 2 atan2(|v|, w) in [0, 2pi], not documented) and
+  /// glm_quat_axis ("axis of quaternion", quat.h:409: the zero vector for the identity, not
+  /// documented); glm_quat_inv ("inverse of non-zero quaternion", quat.h:306: a true inverse);
+  /// glm_euler_angles' lock branch ("Not a unique solution", euler.h:86: the third intrinsic
+  /// angle set to 0, as orient does; no range documented); glm_quat_from_vecs at π (an axis from
+  /// glm_vec3_ortho, quat.h:209, within orient's contract).
+  static std::vector<DeclaredConvention> declared_conventions() { return {}; }
 };
 
 // Euler conventions (euler.h). Each builder takes the angles as [X-angle, Y-angle, Z-angle]

@@ -211,6 +211,27 @@ struct Eigen3Backend {
             {"to_axis_angle", "Eigen::AngleAxis(Quaternion)"},
             {"rotation_between", "Eigen::Quaternion::FromTwoVectors(a, b)"}};
   }
+
+  /// The conventions Eigen documents that differ from orient's (backend.hpp, DeclaredConvention),
+  /// each with its header line (relative to /usr/include). Both Euler families cover the same 12
+  /// intrinsic sequences, so both are declared for all of them (plain "euler.ranges"); neither
+  /// claims canonical_ranges. Considered and not declared, because they do not differ from
+  /// orient's: AngleAxis(q)'s angle "in the [0,pi] range" with a normalized axis (AngleAxis.h:164)
+  /// and its (1, 0, 0) for the identity; inverse(), documented as "the multiplicative inverse"
+  /// (Quaternion.h:713), not the conjugate (its zero result for a zero squaredNorm, "return an
+  /// invalid result to flag the error", Quaternion.h:728, is no convention of the list);
+  /// FromTwoVectors near antiparallel (an SVD axis orthogonal to both, Quaternion.h:645-652: a half
+  /// turn about such an axis is what orient's contract accepts).
+  static std::vector<DeclaredConvention> declared_conventions() {
+    return {{"euler.ranges",
+             "Matrix3::eulerAngles(a0, a1, a2) returns the first angle in [0, pi] and the other two in [-pi, pi]",
+             "eigen3/Eigen/src/Geometry/EulerAngles.h:31: The returned angles are in the ranges "
+             "[0:pi]x[-pi:pi]x[-pi:pi]."},
+            {"euler.ranges",
+             "unsupported EulerAngles(rotation) returns alpha and gamma in the closed [-pi, pi] (-pi allowed)",
+             "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:168: Otherwise, alpha and gamma angles will be "
+             "in the range [-PI, PI].<BR>"}};
+  }
 };
 
 template <class T>

@@ -199,6 +199,18 @@ struct GlmBackend {
             {"rotation_between", "glm::rotation(vec3, vec3) (inputs normalized by orient::normalized)"},
             {"orthonormalize", "glm::orthonormalize(mat3)"}};
   }
+
+  /// The conventions glm documents that differ from orient's (backend.hpp, DeclaredConvention):
+  /// none. Considered (paths relative to /usr/include/glm) and not declared: glm::angle /
+  /// glm::axis (ext/quaternion_trigonometric.hpp:36, 43, "Returns the quaternion rotation angle." /
+  /// "Returns the q rotation axis.": no range, no axis for the identity documented);
+  /// glm::inverse ("Returns the q inverse.", ext/quaternion_common.hpp:101; conjugate / dot, a true
+  /// inverse); glm::log (ext/quaternion_exponential.hpp:39, no branch documented);
+  /// glm::eulerAngles (gtc/quaternion.hpp:43, "pitch as x, yaw as y, roll as z", no ranges) and
+  /// gtx/euler_angles.hpp (no ranges, no lock handling); glm::rotation's antiparallel case
+  /// ("any will do as long as it's perpendicular to start", gtx/quaternion.inl:136, a code comment
+  /// that agrees with orient's contract: any half turn about an axis perpendicular to the source).
+  static std::vector<DeclaredConvention> declared_conventions() { return {}; }
 };
 
 // Euler conventions. Each mapping was established numerically (50 random angle triples, all

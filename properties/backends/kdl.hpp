@@ -173,6 +173,28 @@ struct KdlBackend {
             {"interpolate_matrices",
              "KDL::RotationalInterpolation_SingleAxis::SetStartEnd, Pos(t * Angle())"}};
   }
+
+  /// The conventions KDL documents that differ from orient's (backend.hpp, DeclaredConvention),
+  /// each with its header line (relative to /usr/include). The two Euler ranges are those for
+  /// which canonical_ranges is not claimed (euler_conventions()). Considered and not declared,
+  /// because they do not differ from orient's: GetRotAngle's angle "between [0..PI]"
+  /// (frames.hpp:385); GetEulerZYZ's "(-PI <  alpha  <= PI)", "(0   <= beta  <= PI)"
+  /// (frames.hpp:406-408, orient's ranges, canonical_ranges claimed); the lock choices "gamma is
+  /// chosen to be zero" (frames.hpp:410), "The solution where roll==0" (frames.hpp:447), "The
+  /// solution where gamma==0" (frames.hpp:483), each the first angle applied set to 0, as orient
+  /// does. Documented but without a key of backend.hpp: at angle PI, "positive Z-component of the
+  /// axis is chosen" (frames.hpp:383-384; orient makes the first nonzero component positive).
+  static std::vector<DeclaredConvention> declared_conventions() {
+    return {{"axis_angle.identity_axis",
+             "GetRotAngle gives the identity (angle 0) the axis +z or -z, where orient gives (1, 0, 0)",
+             "kdl/frames.hpp:381-382: in the case of angle == 0 : rot axis is undefined and chosen to be +/- Z-axis"},
+            {"euler.ranges[extrinsic xyz]",
+             "GetRPY returns roll (and yaw, the next line) in the closed [-pi, pi]: -pi is allowed",
+             "kdl/frames.hpp:438: -PI <= roll <= PI"},
+            {"euler.ranges[intrinsic zyx]",
+             "GetEulerZYX returns alfa (and gamma, the next line) in the closed [-pi, pi]: -pi is allowed",
+             "kdl/frames.hpp:479: -PI <= alfa <= PI"}};
+  }
 };
 
 // Interpolators. KDL::RotationalInterpolation_SingleAxis (rotational_interpolation_sa.hpp:56-79,

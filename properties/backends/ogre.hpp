@@ -246,6 +246,25 @@ struct OgreBackend {
             {"rotation_between", "Ogre::Vector3::getRotationTo(dest) (fallbackAxis = ZERO)"},
             {"orthonormalize", "Ogre::Matrix3::orthonormalised()"}};
   }
+
+  /// The conventions OGRE documents that differ from orient's (backend.hpp, DeclaredConvention),
+  /// each with its header line (relative to /usr/include). Considered and not declared: the
+  /// inverse — the adapter's inverse is Inverse(), "Apply to non-zero quaternion"
+  /// (OgreQuaternion.h:219), a true inverse; UnitInverse() ("Apply to unit-length quaternion",
+  /// :220) is mapped as conjugate, exact for any q; ToAngleAxis's angle in [0, 2pi], Log()'s
+  /// branch and ToEulerAngles*'s lock flag (undocumented in the headers: OgreQuaternion.h:145, 222,
+  /// OgreMatrix3.h:237-248); getPitch/getYaw/getRoll's "co-domain ... from -180 to 180 degrees"
+  /// (OgreQuaternion.h:227-259), which is said of reprojectAxis = true, not of the false the
+  /// adapter passes.
+  static std::vector<DeclaredConvention> declared_conventions() {
+    return {{"two_vectors.antiparallel",
+             "getRotationTo(dest) with fallbackAxis = ZERO returns a 180 degree turn about a generated axis "
+             "when dest is close to the inverse of the source (in the code: b < 1e-6 a), not the exact minimal "
+             "rotation",
+             "OGRE/OgreVector.h:228-231: If you call this with a dest vector that is close to the inverse of this "
+             "vector, we will rotate 180 degrees around the 'fallbackAxis' (if specified, or a generated axis if "
+             "not) since in this case ANY axis of rotation is valid."}};
+  }
 };
 
 // Euler conventions. Established numerically (50 random angle triples in [−1.4, 1.4] per

@@ -207,6 +207,15 @@ struct OsgBackend {
             {"rotation_between", "osg::Quat::makeRotate(Vec3d, Vec3d)"},
             {"orthonormalize", "osg::Matrixd::orthoNormalize(Matrixd) (of the transposed matrix)"}};
   }
+
+  /// The conventions OSG documents that differ from orient's (backend.hpp, DeclaredConvention):
+  /// none. Considered (paths relative to /usr/include/osg) and not declared: getRotate(angle,
+  /// Vec3d) ("Return the angle and vector represented by the quaternion.", Quat:364: its angle in
+  /// [0, 2pi] and the (0, 0, 1) axis of the identity were probed, not documented); inverse()
+  /// ("Multiplicative inverse method: q^(-1) = q^*/(q.q^*)", Quat:315: a true inverse);
+  /// makeRotate(Vec3d, Vec3d) ("Watch out for the two special cases of when the vectors are
+  /// co-incident or opposite in direction.", Quat:352-353: the result for them is not stated).
+  static std::vector<DeclaredConvention> declared_conventions() { return {}; }
 };
 
 // Euler conventions: Quat::makeRotate(θ1, axis1, θ2, axis2, θ3, axis3) for the 12 valid axis

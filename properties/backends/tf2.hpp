@@ -174,6 +174,20 @@ struct Tf2Backend {
             {"rotation_between",
              "tf2::shortestArcQuatNormalize2(Vector3&, Vector3&) (normalizes, then shortestArcQuat)"}};
   }
+
+  /// The conventions tf2 documents that differ from orient's (backend.hpp, DeclaredConvention),
+  /// each with its header line (relative to /usr/include). Considered and not declared, because
+  /// tf2 does not document them or they do not differ from orient's: inverse() being the
+  /// conjugate (documented only as "Return the inverse of this quaternion", Quaternion.h:258);
+  /// getAxis()'s (1, 0, 0) near the identity ("// Arbitrary", Quaternion.h:253: orient's axis at
+  /// the identity too); shortestArcQuat's "just pick any vector that is orthogonal to v0"
+  /// (Quaternion.h:455: any half turn about an axis ⟂ v0 is what orient's contract accepts); the
+  /// Euler getters (no range or lock handling documented, Matrix3x3.h:290-293, 361-365).
+  static std::vector<DeclaredConvention> declared_conventions() {
+    return {{"axis_angle.angle_range",
+             "getAngle() = 2 acos(w) returns the angle in [0, 2pi]: q and -q give t and 2pi - t",
+             "tf2/LinearMath/Quaternion.h:229: Return the angle [0, 2Pi] of rotation represented by this quaternion"}};
+  }
 };
 
 // Euler conventions. Each mapping was established numerically (throwaway program, 50 random angle

@@ -7,7 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
+#include <fstream>
 #include <limits>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
@@ -68,6 +73,75 @@ void expect_same_rotation(const Quat<T>& got, const Quat<T>& want) {
   EXPECT_LE(orient::angle_between(got, want), tol<T>())
       << "got (" << got.w << ", " << got.x << ", " << got.y << ", " << got.z << "), want (" << want.w << ", " << want.x
       << ", " << want.y << ", " << want.z << ")";
+}
+
+/// The keys of DeclaredConvention (backend.hpp), with "euler.ranges[<orient::name(sequence)>]"
+/// for each of the 24 sequences.
+inline std::set<std::string> declared_convention_keys() {
+  std::set<std::string> keys{"axis_angle.angle_range", "axis_angle.identity_axis", "inverse.unit_only",
+                             "euler.ranges",           "euler.lock",               "rotation_vector.range",
+                             "two_vectors.antiparallel"};
+  for (const orient::EulerSequence& s : orient::all_euler_sequences)
+    keys.insert("euler.ranges[" + std::string(orient::name(s)) + "]");
+  return keys;
+}
+
+namespace detail {
+/// A documentation line without its indentation, comment leader ("//", "///", "//!", "/**", "/*!",
+/// "/*", "*") and trailing "*/" or blanks.
+inline std::string doc_text(std::string line) {
+  const auto ltrim = [](std::string& t) { t.erase(0, t.find_first_not_of(" \t")); };
+  ltrim(line);
+  for (const char* leader : {"/**", "/*!", "/*", "///", "//!", "//", "*"}) {
+    const std::string l(leader);
+    if (line.compare(0, l.size(), l) == 0 && line.compare(0, 2, "*/") != 0) {
+      line.erase(0, l.size());
+      break;
+    }
+  }
+  ltrim(line);
+  if (line.size() >= 2 && line.compare(line.size() - 2, 2, "*/") == 0) line.erase(line.size() - 2);
+  line.erase(line.find_last_not_of(" \t\r") + 1);
+  return line;
+}
+}  // namespace detail
+
+/// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+/// evidence "path:line: quoted text" (or "path:first-last: ..." for a quote over several lines),
+/// the path relative to /usr/include unless absolute; the quoted text must be found, verbatim, on
+/// that line of the installed file (several lines: their text, comment leaders removed, joined by
+/// single blanks).
+inline void expect_declared_conventions_well_formed(const std::vector<DeclaredConvention>& declared) {
+  const std::set<std::string> keys = declared_convention_keys();
+  for (const DeclaredConvention& d : declared) {
+    SCOPED_TRACE("declared convention " + d.key);
+    EXPECT_EQ(keys.count(d.key), 1U) << "unknown key " << d.key;
+    EXPECT_FALSE(d.statement.empty());
+    ASSERT_FALSE(d.evidence.empty());
+    // "path:L: text" or "path:L1-L2: text"; the path itself has no ':'.
+    const std::size_t c1 = d.evidence.find(':');
+    ASSERT_NE(c1, std::string::npos) << d.evidence;
+    const std::size_t c2 = d.evidence.find(": ", c1 + 1);
+    ASSERT_NE(c2, std::string::npos) << d.evidence;
+    const std::string path = d.evidence.substr(0, c1);
+    const std::string lines = d.evidence.substr(c1 + 1, c2 - c1 - 1);
+    const std::string quote = d.evidence.substr(c2 + 2);
+    ASSERT_FALSE(quote.empty()) << d.evidence;
+    const std::size_t dash = lines.find('-');
+    const int first = std::stoi(lines.substr(0, dash));
+    const int last = dash == std::string::npos ? first : std::stoi(lines.substr(dash + 1));
+    ASSERT_GE(last, first) << d.evidence;
+    std::ifstream in(path.front() == '/' ? path : "/usr/include/" + path);
+    ASSERT_TRUE(in.good()) << "cannot open " << path;
+    std::string text, joined;
+    for (int i = 1; i <= last && std::getline(in, text); ++i) {
+      if (i < first) continue;
+      if (first == last) joined = text;  // one line: the quote is a verbatim part of it
+      else joined += (joined.empty() ? "" : " ") + detail::doc_text(text);
+    }
+    EXPECT_NE(joined.find(quote), std::string::npos) << path << ":" << lines << " reads \"" << joined
+                                                      << "\", not \"" << quote << "\"";
+  }
 }
 
 }  // namespace orientcheck::adapter_test

@@ -169,4 +169,11 @@ TYPED_TEST(AssimpAdapter, InterpolateAtZeroHalfAndOne) {
   expect_same_rotation(m.fn(id, nq, T(0.5)), z45);
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(AssimpAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = Backend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

@@ -126,4 +126,11 @@ TYPED_TEST(BoostQuaternionAdapter, InverseIsAnInverse) {
   expect_quat(B::inverse(u), B::conjugate(u));
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(BoostQuaternionAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::BoostQuaternionBackend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

@@ -244,4 +244,11 @@ BULLET_TEST(NearestRotationIsThePolarFactor) {
 }
 #endif
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+BULLET_TEST(DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::BulletBackend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

@@ -195,4 +195,10 @@ TYPED_TEST(CglmAdapter, InterpolatorsAtZeroHalfAndOne) {
   expect_quat(ms[1].fn(id, -z90, T(1)), z90);
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(CglmAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

@@ -11,6 +11,7 @@
 #include <orient/euler.hpp>
 #include <orient/quat.hpp>
 
+#include "adapter_test_support.hpp"
 #include "backends/eigen.hpp"
 
 namespace {
@@ -206,6 +207,13 @@ TYPED_TEST(EigenAdapter, SlerpMidpointIsFortyFiveDegrees) {
   expect_quat(s.fn(id, z90, T(0.25)), about(Axis::z, pi<T>() / 8));
   // Shortest path: toward −z90 it still turns +45° at the midpoint.
   expect_same_rotation(s.fn(id, Quat<T>{-z90.w, -z90.x, -z90.y, -z90.z}, T(0.5)), about(Axis::z, pi<T>() / 4));
+}
+
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(EigenAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::Eigen3Backend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <orient/euler.hpp>
 #include <orient/quat_matrix.hpp>
 
+#include "adapter_test_support.hpp"
 #include "backends/glm.hpp"
 
 namespace {
@@ -148,6 +149,13 @@ TYPED_TEST(GlmAdapter, SlerpMidpointIsFortyFiveDegrees) {
   const Quat<T> neg = -z90;
   expect_same_rotation(ms[0].fn(id, neg, T(0.5)), z45);
   EXPECT_GT(orient::angle_between(ms[1].fn(id, neg, T(0.5)), z45), T(1));
+}
+
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(GlmAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::GlmBackend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
 }
 
 }  // namespace

@@ -213,4 +213,10 @@ TYPED_TEST(KdlAdapter, InterpolateMatricesAtZeroHalfOne) {
                 orient::matrix_from_quat(orient::quat_from_axis_angle(axis, T(1.3)) * p));
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(KdlAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

@@ -252,4 +252,11 @@ TYPED_TEST(OgreAdapter, EveryInterpolatorAtZeroHalfOne) {
   expect_quat(ms[0].fn(id, z90, T(0.25)), about(Axis::z, pi<T>() / 8));
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(OgreAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::OgreBackend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

@@ -188,4 +188,11 @@ TYPED_TEST(OsgAdapter, SlerpEndpointsMidpointAndShortestPath) {
   expect_quat(s.fn(id, -z90, T(1)), z90);
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(OsgAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::OsgBackend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

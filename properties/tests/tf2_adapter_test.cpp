@@ -211,4 +211,11 @@ TYPED_TEST(Tf2Adapter, RotationBetweenVectors) {
   expect_vec(orient::rotate(h, Vec3<T>{T(1), T(0), T(0)}), Vec3<T>{T(-1), T(0), T(0)});
 }
 
+// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
+// evidence quoting the installed header line it cites.
+TYPED_TEST(Tf2Adapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
+  using B = orientcheck::backends::Tf2Backend<TypeParam>;
+  orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
 }  // namespace

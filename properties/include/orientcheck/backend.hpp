@@ -39,6 +39,12 @@
 //                                               function(s) it calls ("Eigen::Quaternion::operator*").
 //                                               The conformance report names these beside every
 //                                               failure; every third-party backend has it.
+//   declared_conventions() -> std::vector<DeclaredConvention>
+//                                               the conventions the library documents, each with
+//                                               the quoted line of its header or documentation
+//                                               (below). A failure that such a convention
+//                                               explains is reported as a convention note, not as
+//                                               a finding.
 #pragma once
 
 #include <concepts>
@@ -65,6 +71,27 @@ using orient::Mat3;
 using orient::Quat;
 using orient::Transform;
 using orient::Vec3;
+
+/// A convention a library documents that differs from orient's, declared by its adapter.
+///
+/// `key` says what the convention is about; Traced<B> (traced.hpp) tags a library call whose
+/// deviation from orient's answer is of that nature with the same key, and the conformance
+/// report lists such a failure as a *convention note* (declared here) or a *convention difference*
+/// (consistent, same rotation, but not declared), never as a defect. The keys:
+///   axis_angle.angle_range    to_axis_angle returns angles outside [0, π] (e.g. [0, 2π))
+///   axis_angle.identity_axis  to_axis_angle returns a zero or arbitrary axis for the identity
+///   inverse.unit_only         inverse() is the conjugate, i.e. assumes a unit quaternion
+///   euler.ranges              Euler angles outside orient's canonical ranges (same rotation);
+///                             "euler.ranges[intrinsic xyz]" (orient::name) declares it for one convention only
+///   euler.lock                how the angles are split at gimbal lock, or when the lock flag is set
+///   rotation_vector.range     rotation vectors (and log) of length > π, or the other branch
+///   two_vectors.antiparallel  what rotation_between returns for antiparallel inputs
+/// `evidence` is the library's own words: "path/in/the/package:line: quoted text".
+struct DeclaredConvention {
+  std::string key;
+  std::string statement;  // the convention in our words ("angle in [0, 2π)")
+  std::string evidence;   // "Eigen/src/Geometry/AngleAxis.h:52: ... the angle is in [0, pi]"
+};
 
 /// One Euler-angle convention as a library provides it, mapped onto orient's EulerSequence.
 template <class T>
@@ -137,6 +164,7 @@ template <class B> concept HasKeyframeAlignment = requires(std::vector<Quat<type
 template <class B> concept HasEuler = requires { B::euler_conventions(); };
 template <class B> concept HasInterpolators = requires { B::interpolators(); };
 template <class B> concept HasLibraryFunctions = requires { { B::library_functions() } -> std::convertible_to<std::map<std::string, std::string>>; };
+template <class B> concept HasDeclaredConventions = requires { { B::declared_conventions() } -> std::convertible_to<std::vector<DeclaredConvention>>; };
 template <class B> concept ChecksBadInput = requires { requires B::checks_bad_input; };
 // clang-format on
 

@@ -25,6 +25,7 @@ struct BackendCatalogue {
   std::string precision;  // "float", "double", "long double"
   std::map<std::string, std::string> library_functions;  // capability → library function(s)
   std::function<Registry()> make;  // the whole catalogue for this backend
+  std::vector<DeclaredConvention> declared_conventions;  // B::declared_conventions(), if any
   /// The library's interpolation methods in its scalar type (one of the two is set when the
   /// library has interpolators): the accuracy engine measures them like orient's own.
   std::function<std::vector<Interpolator<float>>()> float_interpolators;

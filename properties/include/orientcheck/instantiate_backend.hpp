@@ -20,6 +20,7 @@ BackendCatalogue make_backend_catalogue() {
   // Traced<B>: B's calls, recorded with orient's Reference-precision answers when a failed
   // case is replayed (traced.hpp); untraced, exactly B.
   c.make = [] { return catalogue<Traced<B>>(); };
+  if constexpr (HasDeclaredConventions<B>) c.declared_conventions = B::declared_conventions();
   if constexpr (HasInterpolators<B>) {
     using T = typename B::scalar;
     if constexpr (std::is_same_v<T, float>) c.float_interpolators = [] { return B::interpolators(); };
