@@ -48,11 +48,31 @@ struct Verdict {
   explicit operator bool() const { return ok; }
 };
 
+/// got and want stand for the same rotation: the angle between them (both normalized) is at most
+/// tol_radians. A zero or non-finite `got` is rejected before anything is normalized: normalizing
+/// would turn a zero quaternion into the identity (orient::normalized's defined result) and let
+/// a library that returns 0 pass wherever the identity is expected.
 template <class T>
 Verdict rotations_close(const orient::Quat<T>& got, const orient::Quat<T>& want, const T& tol_radians) {
+  if (!orient::isfinite(got)) return {false, "rotation " + exact(got) + " is not finite (expected " + exact(want) + ")"};
+  if (got.w == T(0) && got.x == T(0) && got.y == T(0) && got.z == T(0))
+    return {false, "rotation " + exact(got) + " is the zero quaternion, which is no rotation (expected " + exact(want) + ")"};
   const T err = orient::angle_between(orient::normalized(got), orient::normalized(want));
   if (err <= tol_radians) return {};
   return {false, "rotation " + exact(got) + " vs " + exact(want) + ": angle " + exact(err) + " rad > " +
+                     exact(tol_radians)};
+}
+
+/// As rotations_close, for a function that promises a unit quaternion: also | |got| - 1 | <= tol
+/// (the same budget: a unit result computed with the rounding that the angle budget allows is
+/// unit to that many eps as well, since each rounded step moves the norm and the direction alike).
+template <class T>
+Verdict unit_rotations_close(const orient::Quat<T>& got, const orient::Quat<T>& want, const T& tol_radians) {
+  Verdict v = rotations_close(got, want, tol_radians);
+  if (!v.ok) return v;
+  const T off = orient::math::abs(T(orient::norm(got) - T(1)));
+  if (off <= tol_radians) return {};
+  return {false, "rotation " + exact(got) + " promises a unit quaternion, but | |q| - 1 | = " + exact(off) + " > " +
                      exact(tol_radians)};
 }
 

@@ -3,12 +3,12 @@
 // canonical ranges, and the seed's observation that interpolating Euler angles does not
 // interpolate rotations (slide 18).
 //
-// Every case draws ONE of the backend's conventions with a generated index (so it shrinks
-// towards the first of the list), tags it with its name, and names it in any failure message.
-// Nothing assumes that all 24 conventions exist: a law that needs a property of the convention
-// (a from_quat, canonical ranges, a lock flag, the reversed sequence in the list, three distinct
-// axes) draws only among the conventions that have it, and a backend that lists none passes the
-// law vacuously with the tag "backend lists no ..." (visible in the report, never silent).
+// Every law is registered once per convention the backend lists (per_convention below: id
+// "euler.<law>[<convention>]"), each with its own cases and counterexample, so a defective
+// convention cannot mask another. Nothing assumes that all 24 conventions exist: a law that needs
+// a property of the convention (a from_quat, canonical ranges, a lock flag, the reversed sequence
+// in the list) is registered only for the conventions that have it, and a backend that lists none
+// gets the law as n/a with "backend lists no ..." (visible in the report, never a vacuous pass).
 //
 // Notation (lib/README.md, euler.hpp): angles (θ0, θ1, θ2) in sequence order; the middle angle θ1
 // decides gimbal lock; the lock distance is D = |cos θ1| for Tait–Bryan and D = |sin θ1| for
@@ -100,20 +100,6 @@ std::vector<std::size_t> eligible(const Conventions<T>& cs, Pred pred) {
   for (std::size_t i = 0; i < cs.size(); ++i)
     if (pred(cs[i])) v.push_back(i);
   return v;
-}
-
-/// Draw one of the conventions cs[indices] (a generated index: shrinks towards the first) and tag
-/// its name; nullptr, tagged, when there is none.
-template <class T>
-const EulerConvention<T>* draw(const Conventions<T>& cs, const std::vector<std::size_t>& indices, const char* what) {
-  if (indices.empty()) {
-    RC_TAG(std::string("backend lists no ") + what + ": nothing to check");
-    return nullptr;
-  }
-  const std::size_t k = *gen::uniform_int<std::size_t>(0, indices.size() - 1);
-  const EulerConvention<T>& c = cs[indices[k]];
-  RC_TAG(std::string(orient::name(c.sequence)));
-  return &c;
 }
 
 /// The convention's name and library functions, for failure messages.
@@ -251,10 +237,40 @@ EulerAngles<T> draw_anywhere_or_near_lock(const EulerSequence& s) {
 
 }  // namespace euler_detail
 
+/// Add the Euler law `id` once per convention of B that `eligible(conventions, convention)`
+/// accepts, as "id[<convention name>]", each a property of its own with its own counterexample,
+/// so that a defect in one convention cannot hide another (the body gets the convention's
+/// index). A backend without Euler conventions (or `Applicable` false) gets the law as n/a, and
+/// one whose conventions are all ineligible gets it n/a with "backend lists no <what>": never a
+/// vacuous pass.
+template <bool Applicable, class B, class Eligible, class Body>
+void per_convention(Registry& r, const std::string& id, const std::string& text, const std::string& tolerance,
+                    const std::string& functions, const std::string& needs, const std::string& what, Eligible eligible,
+                    Body body) {
+  if constexpr (Applicable) {
+    const auto cs = B::euler_conventions();
+    bool any = false;
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      if (!eligible(cs, cs[i])) continue;
+      any = true;
+      const std::string name(orient::name(cs[i].sequence));
+      r.add(id + "[" + name + "]", text + " (convention " + name + ")", tolerance,
+            functions + " [" + name + ": " + cs[i].functions + "]", [body, i] { body(BackendTag<B>{}, i); });
+    }
+    if (!any) r.not_applicable(id, text, tolerance, "backend lists no " + what);
+  } else {
+    (void)eligible;
+    (void)body;
+    (void)functions;
+    (void)what;
+    r.not_applicable(id, text, tolerance, "backend has no " + needs);
+  }
+}
+
 template <class B>
 void add_euler_laws(Registry& r) {
   // ---- round trips -------------------------------------------------------------------------
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.angles_roundtrip",
       "from_quat(to_quat(a)) = a for angles a in orient's canonical ranges with lock distance D >= 1e-2 "
       "(|cos b| for Tait-Bryan, |sin b| for proper Euler), in every convention the backend lists with a "
@@ -265,13 +281,13 @@ void add_euler_laws(Registry& r) {
       "condition number 1/D amplifies (the middle angle, an atan2 of a unit-scale pair, does not); atan2, sin "
       "and cos of the compensation round a few more eps; 2x margin (observed: outer <= 4 eps / D, middle <= 3 "
       "eps). D >= 1e-2 keeps the outer tolerance below 2e-4 rad in float",
-      "euler_conventions: to_quat, from_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: to_quat, from_quat", "euler_conventions", "convention with from_quat",
+      [](const auto&, const auto& x) { return static_cast<bool>(x.from_quat); },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto& x) { return static_cast<bool>(x.from_quat); }),
-                                 "convention with from_quat");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const EulerAngles<T> e = ed::draw_away_from_lock<T>(s);
         const T d = ed::lock_distance(s, e[1]);
@@ -288,7 +304,7 @@ void add_euler_laws(Registry& r) {
                 ", D = " + exact(d) + ", tolerance outer " + exact(tol_outer) + ", middle " + exact(tol_middle));
       });
 
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.rotation_roundtrip",
       "to_quat(from_quat(q)) = q as rotations for ANY rotation q (uniform, near identity, near pi, exact "
       "axes, negated) and for rotations built from angles at gimbal lock, within a few ulps of it, across "
@@ -296,21 +312,21 @@ void add_euler_laws(Registry& r) {
       "40 eps (radians): the decomposition reproduces the rotation to 8 eps where the third angle "
       "compensates the first, to_quat adds 8 eps, and at a flagged lock dropping the third angle costs up to "
       "2 D <= 24 eps (D <= 8 eps as computed, <= 12 eps in truth); observed <= 17.3 eps, at flagged locks",
-      "euler_conventions: from_quat, to_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: from_quat, to_quat", "euler_conventions", "convention with from_quat",
+      [](const auto&, const auto& x) { return static_cast<bool>(x.from_quat); },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto& x) { return static_cast<bool>(x.from_quat); }),
-                                 "convention with from_quat");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const Quat<T> q = ed::draw_rotation_for<T>(c->sequence);
         const EulerAngles<T> e = c->from_quat(q);
-        ed::require(rotations_close(c->to_quat(e), q, ulps<T>(40)),
+        ed::require(unit_rotations_close(c->to_quat(e), q, ulps<T>(40)),
                     ed::label(*c) + ": to_quat(from_quat(q)) with from_quat(q) = " + ed::exact_angles(e));
       });
 
   // ---- the meaning of a convention -------------------------------------------------------------
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.to_quat_is_defining_product",
       "to_quat(seq, a) is the product that defines the convention (euler.hpp): intrinsic (a0, a1, a2) is "
       "q_a0(t0) q_a1(t1) q_a2(t2), extrinsic is q_a2(t2) q_a1(t1) q_a0(t0), with q_e(t) = (cos t/2, sin t/2 e) "
@@ -318,12 +334,13 @@ void add_euler_laws(Registry& r) {
       "angles anywhere in [-pi, pi] and at/near lock. This is what makes a backend's convention mean what its "
       "orient name says",
       "16 eps (radians): both sides are three rounded axis quaternions and two products, 8 eps each",
-      "euler_conventions: to_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: to_quat", "euler_conventions", "convention",
+      [](const auto&, const auto&) { return true; },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto&) { return true; }), "convention");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(s);
         const auto axis_q = [](orient::Axis a, const T& angle) {
@@ -333,17 +350,23 @@ void add_euler_laws(Registry& r) {
         };
         const Quat<T> q0 = axis_q(s.first, e[0]), q1 = axis_q(s.second, e[1]), q2 = axis_q(s.third, e[2]);
         const Quat<T> want = s.frame == orient::Frame::intrinsic ? q0 * q1 * q2 : q2 * q1 * q0;
-        ed::require(rotations_close(c->to_quat(e), want, ulps<T>(16)),
+        ed::require(unit_rotations_close(c->to_quat(e), want, ulps<T>(16)),
                     ed::label(*c) + ": to_quat(" + ed::exact_angles(e) + ")");
       });
 
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.intrinsic_is_reversed_extrinsic",
       "to_quat(seq, (t0, t1, t2)) = to_quat(reversed(seq), (t2, t1, t0)) as rotations, for every convention "
       "whose reversed sequence (axes in reverse order, the other frame) the backend also lists: intrinsic "
       "x-y-z Euler angles are extrinsic z-y-x fixed angles (the seed's slide 17)",
       "16 eps (radians): two independent to_quat evaluations, 8 eps each (orient: exact, by construction)",
-      "euler_conventions: to_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: to_quat", "euler_conventions", "convention whose reversed sequence is also listed",
+      [](const auto& cs, const auto& x) {
+        for (const auto& y : cs)
+          if (y.sequence == orient::reversed(x.sequence)) return true;
+        return false;
+      },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
@@ -352,30 +375,27 @@ void add_euler_laws(Registry& r) {
             if (y.sequence == orient::reversed(x.sequence)) return &y;
           return nullptr;
         };
-        const auto* c = ed::draw(cs, ed::eligible(cs, [&](const auto& x) { return partner(x) != nullptr; }),
-                                 "convention whose reversed sequence is also listed");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerConvention<T>* rev = partner(*c);
         const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(c->sequence);
         ed::require(rotations_close(c->to_quat(e), rev->to_quat(orient::reversed(e)), ulps<T>(16)),
                     ed::label(*c) + " vs " + ed::label(*rev) + " at " + ed::exact_angles(e));
       });
 
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.canonical_ranges",
       "from_quat of any rotation (including rotations at and near gimbal lock) gives angles in orient's "
       "canonical ranges, for every convention that claims them (canonical_ranges): outer angles in (-pi, pi], "
       "middle angle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler), pi being the nearest T",
       "exact: the ranges are closed/half-open intervals with representable ends (atan2 returns at most the "
       "nearest T to pi, and -pi is mapped to +pi)",
-      "euler_conventions: from_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: from_quat", "euler_conventions", "convention with from_quat and canonical ranges",
+      [](const auto&, const auto& x) { return static_cast<bool>(x.from_quat) && x.canonical_ranges; },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(
-            cs, ed::eligible(cs, [](const auto& x) { return static_cast<bool>(x.from_quat) && x.canonical_ranges; }),
-            "convention with from_quat and canonical ranges");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const Quat<T> q = ed::draw_rotation_for<T>(s);
         const EulerAngles<T> e = c->from_quat(q);
@@ -389,7 +409,7 @@ void add_euler_laws(Registry& r) {
       });
 
   // ---- gimbal lock -------------------------------------------------------------------------------
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.gimbal_flag",
       "for conventions that report gimbal lock, on rotations built from angles at and near lock: the flag is "
       "SET when the middle angle is within rounding of a lock value (lock distance D <= 2 eps: the nearest T "
@@ -400,15 +420,13 @@ void add_euler_laws(Registry& r) {
       "2 eps and 16 eps around orient's gimbal_lock_tolerance of 8 eps: the distance the flag tests is a "
       "hypot of two matrix entries that carry up to 4 eps of absolute error (observed <= 3.1 eps), so D <= "
       "2 eps reads as <= 6 eps < 8 eps (set) and D >= 16 eps reads as >= 12 eps > 8 eps (clear)",
-      "euler_conventions: gimbal_lock (inputs built with orient::quat_from_euler)", "euler_conventions", [](auto tag) {
+      "euler_conventions: gimbal_lock (inputs built with orient::quat_from_euler)", "euler_conventions", "convention reporting gimbal lock",
+      [](const auto&, const auto& x) { return x.reports_gimbal_lock && static_cast<bool>(x.gimbal_lock); },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(
-            cs,
-            ed::eligible(cs, [](const auto& x) { return x.reports_gimbal_lock && static_cast<bool>(x.gimbal_lock); }),
-            "convention reporting gimbal lock");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const EulerAngles<T> e = ed::draw_near_lock<T>(s);
         ed::tag_lock_distance(s, e[1]);
@@ -421,7 +439,7 @@ void add_euler_laws(Registry& r) {
           RC_FAIL(ed::label(*c) + ": flagged away from lock, angles " + ed::exact_angles(e) + ", D = " + exact(d));
       });
 
-  law<HasEuler<B> && ChecksBadInput<B>, B>(
+  per_convention<HasEuler<B> && ChecksBadInput<B>, B>(
       r, "euler.at_lock_choice",
       "orient's documented choice when the lock flag is set: the third intrinsic angle (the first extrinsic "
       "one) is exactly 0, and the first intrinsic angle carries the whole rotation about the aligned axes: "
@@ -434,16 +452,15 @@ void add_euler_laws(Registry& r) {
       "angles', the atan2 of two entries with 4 eps errors adds about 4 eps, and a flagged D <= 12 eps changes "
       "the lock-limit formula only at O(D^2); observed <= 6 eps",
       "euler_conventions: from_quat, gimbal_lock", "euler_conventions with orient's lock choice (checks_bad_input)",
-      [](auto tag) {
+      "convention reporting gimbal lock",
+      [](const auto&, const auto& x) {
+        return static_cast<bool>(x.from_quat) && x.reports_gimbal_lock && static_cast<bool>(x.gimbal_lock);
+      },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto& x) {
-                                   return static_cast<bool>(x.from_quat) && x.reports_gimbal_lock &&
-                                          static_cast<bool>(x.gimbal_lock);
-                                 }),
-                                 "convention reporting gimbal lock");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const EulerAngles<T> e = ed::draw_near_lock<T>(s);
         ed::tag_lock_distance(s, e[1]);
@@ -464,7 +481,7 @@ void add_euler_laws(Registry& r) {
       });
 
   // ---- interpolation of Euler angles (the seed's slide 18) --------------------------------------
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.lerp_is_not_rotation_interpolation",
       "Tait-Bryan conventions: the Euler lerp midpoint to_quat((a0 + a1)/2) is NOT the slerp midpoint "
       "normalized(q0 + q1') (q1' = +-to_quat(a1), sign-aligned with q0 = to_quat(a0)). Two classes. (A, proved) "
@@ -479,14 +496,14 @@ void add_euler_laws(Registry& r) {
       "a separation, not a closeness: L - 64 eps (class A: the two midpoints carry 8 + 8 + 16 eps of rotation "
       "error plus the midpoint sum's rounding, doubled) and 2e-4 (class B: seven times below the measured "
       "infimum, > 1000 times above float rounding)",
-      "euler_conventions: to_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: to_quat", "euler_conventions", "Tait-Bryan convention",
+      [](const auto&, const auto& x) { return orient::is_tait_bryan(x.sequence); },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         namespace m = orient::math;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto& x) { return orient::is_tait_bryan(x.sequence); }),
-                                 "Tait-Bryan convention");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const T p = orient::pi<T>(), bmax(1.47);
         const auto signed_in = [](const T& lo, const T& hi) {
@@ -541,7 +558,7 @@ void add_euler_laws(Registry& r) {
         }
       });
 
-  law<HasEuler<B>, B>(
+  per_convention<HasEuler<B>, B>(
       r, "euler.single_axis_lerp_is_slerp",
       "when two angle triples differ in ONE angle only (any of the three, by |d| <= 3 < pi), the Euler lerp "
       "midpoint IS the slerp midpoint: q(t) = L q_e(t_i + t d) R is a one-parameter subgroup times fixed "
@@ -551,12 +568,13 @@ void add_euler_laws(Registry& r) {
       "each, and normalized(q0 + q1) does not amplify them since |q0 + q1| = 2 cos(d/4) >= 1.46), and the "
       "midpoint angle's rounding (2 eps); observed <= 4.5 eps. |d| <= 3 keeps q0.q1 = cos(d/2) >= 0.07, so "
       "the sign alignment is never decided by rounding",
-      "euler_conventions: to_quat", "euler_conventions", [](auto tag) {
+      "euler_conventions: to_quat", "euler_conventions", "convention",
+      [](const auto&, const auto&) { return true; },
+      [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         const ed::Conventions<T> cs = BK::euler_conventions();
-        const auto* c = ed::draw(cs, ed::eligible(cs, [](const auto&) { return true; }), "convention");
-        if (c == nullptr) return;
+        const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const EulerAngles<T> a0 = ed::draw_anywhere_or_near_lock<T>(s);
         const std::size_t i = *gen::uniform_int<std::size_t>(0, 2);
