@@ -1,6 +1,8 @@
 # examples/ — orientcheck used from another project, as its README says: a tiny quaternion
 # library (tinyquat/), its orientcheck adapter and budgets file, and a copy of it with two bugs
-# (tinyquat_broken/). A standalone project: it finds an INSTALLED orientcheck.
+# (tinyquat_broken/), and a library with conventions other than orient's (flightquat/), whose
+# adapter maps the notation and declares the behaviour. A standalone project: it finds an
+# INSTALLED orientcheck.
 #
 #   cmake --install build --prefix /tmp/oc                        # in orientcheck's checkout
 #   cmake -S examples -B /tmp/oc-examples -Dorientcheck_DIR=/tmp/oc/lib/cmake/orientcheck
@@ -50,3 +52,31 @@ add_test(NAME tinyquat_broken_gate_fails
                  "-DEXPECT=${expected_in_output}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExpectGateFailure.cmake)
 set_tests_properties(tinyquat_broken_gate_fails PROPERTIES LABELS gate)
+
+# A library whose conventions are NOT orient's (flightquat/: (x, y, z, w) storage, a * b applies a
+# first, column-major matrices, yaw-pitch-roll with its own argument order). Its adapter maps the
+# notation and declares the behaviour it must not change (declared_conventions(): angle ranges,
+# inverse = conjugate, ...); the laws those conventions break are its expected_failures. CTest
+# test flightquat_gate: the gate must exit 0.
+orientcheck_add_conformance(NAME flightquat_gate
+                            ADAPTER flightquat/flightquat_backend.hpp
+                            BACKEND examples::FlightquatBackend
+                            BUDGETS flightquat/budgets.toml
+                            LABELS gate)
+# ... and every listed expected failure must really fail, nothing else may: exit 0, "0 violated,
+# 0 improved" and as many known failures as budgets.toml lists, each one in the JUnit XML.
+add_test(NAME flightquat_gate_declared_failures
+         COMMAND ${CMAKE_COMMAND} -DGATE=$<TARGET_FILE:flightquat_gate>
+                 -DBUDGETS=${CMAKE_CURRENT_SOURCE_DIR}/flightquat/budgets.toml
+                 -DJUNIT=${CMAKE_CURRENT_BINARY_DIR}/flightquat_gate_declared.junit.xml
+                 -DLOG=${CMAKE_CURRENT_BINARY_DIR}/flightquat_gate.log
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/flightquat/ExpectDeclaredFailures.cmake)
+set_tests_properties(flightquat_gate_declared_failures PROPERTIES LABELS gate)
+# The adapter's unit tests: each mapping at known rotations, the declared conventions passed
+# through unchanged, and each declaration's evidence quoted verbatim from flightquat.hpp.
+add_executable(flightquat_adapter_test flightquat/flightquat_adapter_test.cpp)
+target_link_libraries(flightquat_adapter_test PRIVATE orientcheck::catalogue)
+target_compile_definitions(flightquat_adapter_test
+                           PRIVATE FLIGHTQUAT_HEADER="${CMAKE_CURRENT_SOURCE_DIR}/flightquat/flightquat.hpp")
+add_test(NAME flightquat_adapter_test COMMAND flightquat_adapter_test)
+set_tests_properties(flightquat_adapter_test PROPERTIES LABELS gate)
