@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <thread>
 #include <cmath>
 #include <iostream>
@@ -49,6 +52,7 @@ struct AccuracyBudget {
 struct BackendExpectation {
   std::string library, precision;
   std::set<std::string> expected_failures;
+  std::vector<std::pair<std::string, toml::value>> failure_entries;  // each id with its place in the file
   int line = 0;  // of its [[conformance.backend]] table
 };
 struct Budgets {
@@ -59,12 +63,54 @@ struct Budgets {
   std::vector<BackendExpectation> backends;
 };
 
-/// One checked item: a property on a backend, or a budget.
+/// One checked item: a property on a backend, or a budget. pass, violated, improved and
+/// known_failure ran; not_applicable (the backend lacks a capability the law needs) and
+/// nothing_checked (it ran, but no case had anything to check) did not check anything, and are
+/// never counted as passes (JUnit <skipped/>).
 struct Check {
   std::string suite, name;  // JUnit testsuite and testcase
-  enum class Verdict { pass, violated, improved, known_failure } verdict = Verdict::pass;
+  enum class Verdict { pass, violated, improved, known_failure, not_applicable, nothing_checked } verdict = Verdict::pass;
   std::string message;  // why (for a violation: the counterexample or the measured value)
+  bool partly = false;  // a pass some of whose cases had nothing to check (message: how many were checked)
 };
+
+bool ran(const Check& c) {
+  return c.verdict != Check::Verdict::not_applicable && c.verdict != Check::Verdict::nothing_checked;
+}
+
+/// The RC_TAG texts by which a law says that a case had nothing to check (the catalogue's
+/// convention: "backend lists no ...: nothing to check"; the lock-choice law's "not flagged: no
+/// choice to check").
+bool nothing_to_check(const std::string& tag) {
+  return tag.find("nothing to check") != std::string::npos || tag.find("no choice to check") != std::string::npos;
+}
+
+/// How many of a passed property's cases checked something, from its tag distribution.
+struct CheckedCases {
+  int cases = 0, checked = 0;
+  std::set<std::string> reasons;  // the nothing-to-check tags seen
+};
+CheckedCases checked_cases(const Outcome& o) {
+  CheckedCases k;
+  k.cases = o.cases;
+  int nothing = 0;
+  for (const auto& [tags, count] : o.tags) {
+    const auto it = std::find_if(tags.begin(), tags.end(), nothing_to_check);
+    if (it == tags.end()) continue;
+    nothing += count;
+    // RC_TAG shows a string tag quoted ("\"backend lists no ...\""): the text itself is the reason.
+    const std::string& t = *it;
+    k.reasons.insert(t.size() >= 2 && t.front() == '"' && t.back() == '"' ? t.substr(1, t.size() - 2) : t);
+  }
+  k.checked = std::max(0, o.cases - nothing);
+  return k;
+}
+
+std::string joined(const std::set<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
 
 template <class T>
 T get(const toml::value& table, const std::string& key) {
@@ -139,7 +185,11 @@ Budgets parse_budgets(const std::string& path) {
           x.precision = one_of(e, "precision", {"float", "double", "long double"});
           x.line = static_cast<int>(e.location().line());
           if (e.contains("expected_failures"))
-            for (const std::string& id : toml::find<std::vector<std::string>>(e, "expected_failures")) x.expected_failures.insert(id);
+            for (const toml::value& v : toml::find(e, "expected_failures").as_array()) {
+              const std::string id = toml::get<std::string>(v);  // throws with file:line on a non-string
+              x.expected_failures.insert(id);
+              x.failure_entries.emplace_back(id, v);
+            }
           b.backends.push_back(std::move(x));
         }
       }
@@ -196,40 +246,92 @@ std::string counterexample_text(const Outcome& o) {
   return s;
 }
 
-/// Every property of one backend; failures not listed as expected are violations.
+/// Every id in `want`'s expected_failures is a property of `b`: an unknown id is a malformed
+/// budgets file (a typo, or a law renamed or split), named by its file, line and key. Returns the
+/// errors, one per unknown id ("" : none).
+std::string check_expected_ids(const BackendCatalogue& b, const BackendExpectation& want) {
+  std::string errors;
+  if (want.failure_entries.empty()) return errors;
+  std::set<std::string> ids;
+  const Registry reg = b.make();  // (kept: a range-for over b.make().properties() would dangle)
+  for (const Property& p : reg.properties()) ids.insert(p.id);
+  for (const auto& [id, value] : want.failure_entries) {
+    if (ids.count(id)) continue;
+    // A law registered once per variant ("euler.angles_roundtrip[intrinsic z-y-x]"), or the other way round.
+    const std::string base = id.substr(0, id.find('['));
+    std::vector<std::string> near;
+    for (const std::string& k : ids)
+      if (k == base || k.rfind(base + "[", 0) == 0) near.push_back(k);
+    std::string hint = "no such property (properties/README.md lists the ids)";
+    if (!near.empty()) {
+      hint = "did you mean";
+      for (std::size_t i = 0; i < near.size() && i < 4; ++i) hint += (i ? ", \"" : " \"") + near[i] + "\"";
+      if (near.size() > 4) hint += fmt::format(" (+{} more)", near.size() - 4);
+      hint += "?";
+    }
+    errors += (errors.empty() ? "" : "\n") + toml::format_error("[error] expected_failures: \"" + id + "\" is not a property of " +
+                                                                  b.library + " " + b.precision,
+                                                              value, hint);
+  }
+  return errors;
+}
+
+/// Every property of one backend; failures not listed as expected are violations, laws that
+/// are n/a or checked nothing are reported as such (never as passes).
 void check_backend(const BackendCatalogue& b, const BackendExpectation& want, const Budgets& budgets, std::vector<Check>& out,
                    std::vector<std::string>* failures_found) {
   rc::detail::TestParams params;
   params.seed = budgets.conformance_seed;
   params.maxSuccess = budgets.cases;
-  params.maxSize = 100;  // pitfalls.md: larger sizes hit an undefined shift in this RapidCheck
+  params.maxSize = 100;  // docs/references/pitfalls.md: larger sizes hit an undefined shift in this RapidCheck
+  const bool replaying = !rc::detail::configuration().reproduce.empty();
   const Registry reg = b.make();
   const std::string suite = "conformance." + b.library + "." + b.precision;
-  std::set<std::string> seen;
   for (const Property& p : reg.properties()) {
-    seen.insert(p.id);
     const Outcome o = run(p, b.library + "/" + b.precision + "/" + p.id, params);
+    Check c{suite, p.id, Check::Verdict::pass, "", false};
+    const bool expected = want.expected_failures.count(p.id) > 0;
+    const std::string listed = expected ? " (listed in expected_failures; not checked, so not known to be fixed)" : "";
+    if (o.status == Status::not_applicable) {
+      c.verdict = Check::Verdict::not_applicable;
+      c.message = "n/a: " + o.message + listed;
+      out.push_back(std::move(c));
+      continue;
+    }
     bool failed = o.status == Status::fail || o.status == Status::gave_up || o.status == Status::error;
     if (p.expected_to_fail) failed = o.status != Status::fail;  // a known-defective method must fail its laws
     if (failed && failures_found) failures_found->push_back(p.id);
-    Check c{suite, p.id, Check::Verdict::pass, ""};
-    const bool expected = want.expected_failures.count(p.id) > 0;
+    // Only a property that passed has a tag distribution, and only it can have checked nothing.
+    const CheckedCases k = o.status == Status::pass ? checked_cases(o) : CheckedCases{o.cases, o.cases, {}};
     if (failed && !expected) {
       c.verdict = Check::Verdict::violated;
-      c.message = "new failure: " + p.law + "\n" + counterexample_text(o);
+      c.message = (p.expected_to_fail ? "new failure: a known-defective method no longer fails this law (" +
+                                            std::string(to_string(o.status)) + "): " + p.law
+                                      : "new failure: " + p.law) +
+                  "\n  tolerance: " + (p.tolerance.empty() ? "(none given)" : p.tolerance) + "\n" + counterexample_text(o);
     } else if (failed) {
       c.verdict = Check::Verdict::known_failure;
       c.message = "known failure (listed in expected_failures)";
+    } else if (k.checked == 0 && !p.expected_to_fail) {
+      c.verdict = Check::Verdict::nothing_checked;
+      if (o.cases == 0 && replaying)
+        c.message = "nothing checked: not run (RC_PARAMS reproduce= replays only the properties it names)";
+      else if (o.cases == 0)
+        c.message = "nothing checked: no case ran";
+      else
+        c.message = fmt::format("nothing checked: all {} cases had nothing to check ({})", o.cases, joined(k.reasons, "; "));
+      c.message += listed;
     } else if (expected) {
       c.verdict = Check::Verdict::improved;
       c.message = "listed as an expected failure but " + std::string(to_string(o.status)) +
-                  ": fixed? remove it from expected_failures to accept the improvement";
+                  fmt::format(" ({} cases checked)", k.checked) + ": fixed? remove it from expected_failures to accept the improvement";
+    } else if (k.checked < k.cases) {
+      c.partly = true;
+      c.message = fmt::format("checked {} of {} cases; {} had nothing to check ({})", k.checked, k.cases, k.cases - k.checked,
+                              joined(k.reasons, "; "));
     }
     out.push_back(std::move(c));
   }
-  for (const std::string& id : want.expected_failures)
-    if (!seen.count(id))
-      out.push_back({suite, id, Check::Verdict::improved, "listed as an expected failure but the catalogue has no such property"});
 }
 
 /// The value of one metric from a study result (NaN if the method produced NaN).
@@ -315,21 +417,29 @@ std::string junit_xml(const std::vector<Check>& checks, double seconds) {
     if (!suites.count(c.suite)) order.push_back(c.suite);
     suites[c.suite].push_back(&c);
   }
-  std::size_t failures = 0;
-  for (const Check& c : checks) failures += c.verdict == Check::Verdict::violated;
+  const auto violated = [](const Check* c) { return c->verdict == Check::Verdict::violated; };
+  const auto skipped = [](const Check* c) { return !ran(*c); };
+  std::size_t failures = 0, skips = 0;
+  for (const Check& c : checks) {
+    failures += violated(&c);
+    skips += skipped(&c);
+  }
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  s += fmt::format("<testsuites name=\"orientcheck gate\" tests=\"{}\" failures=\"{}\" time=\"{:.3f}\">\n", checks.size(),
-                   failures, seconds);
+  s += fmt::format("<testsuites name=\"orientcheck gate\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" time=\"{:.3f}\">\n",
+                   checks.size(), failures, skips, seconds);
   for (const std::string& name : order) {
     const auto& cs = suites[name];
-    const auto f = std::count_if(cs.begin(), cs.end(), [](const Check* c) { return c->verdict == Check::Verdict::violated; });
-    s += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\">\n", xml_escape(name), cs.size(), f);
+    s += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n", xml_escape(name), cs.size(),
+                     std::count_if(cs.begin(), cs.end(), violated), std::count_if(cs.begin(), cs.end(), skipped));
     for (const Check* c : cs) {
       s += fmt::format("    <testcase classname=\"{}\" name=\"{}\"", xml_escape(name), xml_escape(c->name));
+      const std::string first_line = c->message.substr(0, c->message.find('\n'));
       if (c->verdict == Check::Verdict::violated) {
-        const std::string first_line = c->message.substr(0, c->message.find('\n'));
         s += fmt::format(">\n      <failure message=\"{}\">{}</failure>\n    </testcase>\n", xml_escape(first_line),
                          xml_escape(c->message));
+      } else if (!ran(*c)) {
+        // n/a or nothing checked: not a pass (JUnit's skipped), with the reason.
+        s += fmt::format(">\n      <skipped message=\"{}\"/>\n    </testcase>\n", xml_escape(c->message));
       } else if (!c->message.empty()) {
         s += fmt::format(">\n      <system-out>{}</system-out>\n    </testcase>\n", xml_escape(c->message));
       } else {
@@ -349,59 +459,185 @@ double round_up_3(double v) {
   return std::ceil(v / scale - 1e-9) * scale;
 }
 
+/// One argument as a POSIX shell reads it back (for the command line in a file's header).
+std::string shell_quote(std::string a) {
+  for (char& ch : a)
+    if (static_cast<unsigned char>(ch) < 0x20) ch = '?';  // keep the header one comment line
+  if (!a.empty() && a.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-./=:,+@%") == std::string::npos)
+    return a;
+  std::string q = "'";
+  for (const char ch : a) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::string shell_join(const std::vector<std::string>& args) {
+  std::string s;
+  for (const std::string& a : args) s += (s.empty() ? "" : " ") + shell_quote(a);
+  return s;
+}
+
+/// This process's command line (Linux: /proc/self/cmdline), "" when unreadable.
+std::string own_command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::string> args;
+  std::string cur;
+  for (const char ch : all) {
+    if (ch == '\0') {
+      args.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  if (!cur.empty()) args.push_back(cur);
+  return shell_join(args);
+}
+
+/// The command a --write-budgets file says it was derived by: the one actually run.
+std::string budgets_command(const GateOptions& o) {
+  if (!o.command.empty()) return o.command;
+  const std::string own = own_command_line();
+  if (!own.empty()) return own;
+  std::vector<std::string> args{"orientcheck", "gate", "--write-budgets", o.write_budgets};
+  std::string libs;
+  for (const auto& l : o.libraries) libs += (libs.empty() ? "" : ",") + l;
+  if (!libs.empty()) args.insert(args.end(), {"--libraries", libs});
+  return shell_join(args);
+}
+
 int write_budgets(const GateOptions& o, const std::vector<BackendCatalogue>& backends) {
   if (!(o.margin >= 1)) {
     std::cerr << "orientcheck gate: --margin must be >= 1\n";
     return 2;
   }
+  const bool user = o.scope == GateOptions::Scope::user;
+  const auto included = [&](const BackendCatalogue& bc) {
+    return o.libraries.empty() || std::find(o.libraries.begin(), o.libraries.end(), bc.library) != o.libraries.end();
+  };
+  std::set<std::string> libraries;
+  for (const BackendCatalogue& bc : backends)
+    if (included(bc)) libraries.insert(bc.library);
   Budgets b;
   b.samples = o.samples;
   b.cases = o.cases;
   std::ostringstream t;
-  t << "# orientcheck's gate budgets, derived from a measured run by\n"
-    << fmt::format("#   build/bin/orientcheck gate --write-budgets FILE --margin {} --cases {} --samples {}{}\n", o.margin, o.cases,
-                   o.samples, o.libraries.empty() ? "" : " --libraries ...")
-    << "# Accuracy: every lib/ method in float and double (rounding study, range full) and in exact arithmetic\n"
-    << "# (approximation study): budget = measured angle_error_max x margin + 8 eps of the precision, rounded\n"
-    << "# up to 3 digits. The sweep is deterministic for a seed, so the budgets absorb only what changes with\n"
-    << "# the build (compiler, flags, FMA contraction, libm): a relative margin and a few roundings.\n"
+  t << (user ? "# The gate budgets of " + joined(libraries, ", ") + ", derived from a measured run by\n"
+             : std::string("# orientcheck's gate budgets, derived from a measured run by\n"))
+    << "#   " << budgets_command(o) << "\n"
+    << fmt::format("# (margin {}, {} property cases, {} samples)\n", o.margin, o.cases, o.samples)
+    << (user ? "# Accuracy: each backend's own interpolation methods (<library>.<name>) in the backend's precision\n"
+               "# (rounding study, range full): budget = measured angle_error_max x margin + 8 eps of the precision,\n"
+               "# rounded up to 3 digits. The sweep is deterministic for a seed, so the budgets absorb only what\n"
+               "# changes with the build (compiler, flags, FMA contraction, libm).\n"
+             : "# Accuracy: every lib/ method in float and double (rounding study, range full) and in exact arithmetic\n"
+               "# (approximation study): budget = measured angle_error_max x margin + 8 eps of the precision, rounded\n"
+               "# up to 3 digits. The sweep is deterministic for a seed, so the budgets absorb only what changes with\n"
+               "# the build (compiler, flags, FMA contraction, libm): a relative margin and a few roundings.\n")
     << "# Conformance: each backend's failures at these cases and seed are its known findings.\n"
     << "schema = \"" << budgets_schema << "\"\n\n[accuracy]\n"
     << "samples = " << b.samples << "\nseed = " << b.seed << "\n";
   Sweep sweep(b);
-  for (const acc::Method& m : acc::methods()) {
-    if (m.library) continue;
-    for (const std::string p : {"float", "double", "exact"}) {
-      const acc::StudyResult& r = sweep.result(m, p, "full");
-      const double v = metric_value(r, "angle_error_max");
-      if (!std::isfinite(v)) continue;
-      // The sweep is deterministic for a seed: what a budget must absorb is what changes with the
-      // build (compiler, flags, FMA contraction, libm), i.e. a few roundings. So: the measured
-      // value times the relative margin, plus 8 eps of the precision absolute (the few-ulp
-      // changes of a correctly rounded-ish method's worst case). Exact arithmetic: the margin
-      // only, and a floor of 1e-30 (an exact slerp's "error" is MPFR noise, ~1e-39).
-      const double eps = p == std::string("float") ? 0x1p-23 : p == std::string("double") ? 0x1p-52 : 0.0;
-      const double budget = std::max(round_up_3(v * o.margin + 8 * eps), 1e-30);
-      t << fmt::format("\n[[accuracy.budget]]\nmethod = \"{}\"\nprecision = \"{}\"\nrange = \"full\"\nmetric = "
-                       "\"angle_error_max\"\nmax = {:.3e}  # measured {:.4e}\n",
-                       m.name, p, budget, v);
+  // The sweep is deterministic for a seed: what a budget must absorb is what changes with the
+  // build (compiler, flags, FMA contraction, libm), i.e. a few roundings. So: the measured
+  // value times the relative margin, plus 8 eps of the precision absolute (the few-ulp
+  // changes of a correctly rounded-ish method's worst case). Exact arithmetic: the margin
+  // only, and a floor of 1e-30 (an exact slerp's "error" is MPFR noise, ~1e-39).
+  const auto budget_for = [&](const acc::Method& m, const std::string& p) {
+    const acc::StudyResult& r = sweep.result(m, p, "full");
+    const double v = metric_value(r, "angle_error_max");
+    if (!std::isfinite(v)) {
+      t << fmt::format("\n# {} {}: angle_error_max measured {} (NaN or infinite): no budget written\n", m.name, p, v);
+      return;
+    }
+    const double eps = p == "float" ? 0x1p-23 : p == "double" ? 0x1p-52 : 0.0;
+    const double budget = std::max(round_up_3(v * o.margin + 8 * eps), 1e-30);
+    t << fmt::format("\n[[accuracy.budget]]\nmethod = \"{}\"\nprecision = \"{}\"\nrange = \"full\"\nmetric = "
+                     "\"angle_error_max\"\nmax = {:.3e}  # measured {:.4e}\n",
+                     m.name, p, budget, v);
+  };
+  if (!user) {
+    for (const acc::Method& m : acc::methods()) {
+      if (m.library) continue;
+      for (const std::string p : {"float", "double", "exact"}) budget_for(m, p);
+    }
+  } else {
+    // The user's own methods, as add_backend_methods registered them (short-arc ones only).
+    const auto own = [&](const BackendCatalogue& bc, const auto& interpolators) {
+      for (const auto& in : interpolators)
+        if (in.traits.shortest_path) budget_for(method_named(bc.library + "." + in.name), bc.precision);
+    };
+    for (const BackendCatalogue& bc : backends) {
+      if (!included(bc)) continue;
+      if (bc.precision == "float" && bc.float_interpolators) own(bc, bc.float_interpolators());
+      if (bc.precision == "double" && bc.double_interpolators) own(bc, bc.double_interpolators());
     }
   }
   t << "\n[conformance]\ncases = " << b.cases << "\nseed = " << b.conformance_seed << "\n";
   for (const BackendCatalogue& bc : backends) {
-    if (!o.libraries.empty() && std::find(o.libraries.begin(), o.libraries.end(), bc.library) == o.libraries.end()) continue;
+    if (!included(bc)) continue;
     std::vector<Check> scratch;
     std::vector<std::string> failures;
-    check_backend(bc, BackendExpectation{bc.library, bc.precision, {}}, b, scratch, &failures);
-    std::cerr << fmt::format("{:<18} {:<6}: {} failures\n", bc.library, bc.precision, failures.size());
-    t << fmt::format("\n[[conformance.backend]]\nlibrary = \"{}\"\nprecision = \"{}\"\nexpected_failures = [", bc.library,
-                     bc.precision);
+    check_backend(bc, BackendExpectation{bc.library, bc.precision, {}, {}, 0}, b, scratch, &failures);
+    const auto count = [&](Check::Verdict v) {
+      return std::count_if(scratch.begin(), scratch.end(), [v](const Check& c) { return c.verdict == v; });
+    };
+    const auto na = count(Check::Verdict::not_applicable), nothing = count(Check::Verdict::nothing_checked);
+    const std::string counts = fmt::format("{} properties: {} ran ({} failed), {} n/a, {} nothing checked", scratch.size(),
+                                           static_cast<long>(scratch.size()) - na - nothing, failures.size(), na, nothing);
+    std::cerr << fmt::format("{:<18} {:<6}: {}\n", bc.library, bc.precision, counts);
+    t << fmt::format("\n[[conformance.backend]]\n# {} at these cases and seed\nlibrary = \"{}\"\nprecision = \"{}\"\n"
+                     "expected_failures = [",
+                     counts, bc.library, bc.precision);
     for (std::size_t i = 0; i < failures.size(); ++i) t << (i ? ",\n  " : "\n  ") << "\"" << failures[i] << "\"";
     t << (failures.empty() ? "]\n" : ",\n]\n");
   }
   if (!cli::write_atomically(o.write_budgets, t.str(), "orientcheck gate")) return 2;
   std::cerr << "wrote " << o.write_budgets << "\n";
   return 0;
+}
+
+/// RapidCheck's global configuration (RC_PARAMS), loaded once before any property runs. Loading
+/// it prints "Using configuration: seed=..." on stderr — a seed the gate does not use (it runs
+/// every property at the budgets file's [conformance] cases and seed; of RC_PARAMS it uses only
+/// reproduce=) — so that line is swallowed, and an invalid RC_PARAMS is an error of its own.
+/// Returns the error message, "" when RC_PARAMS is fine.
+std::string load_rapidcheck_configuration(bool quiet) {
+  const char* env = std::getenv("RC_PARAMS");
+  std::vector<std::string> unused;
+  if (env != nullptr) {
+    try {
+      (void)rc::detail::configFromString(env);
+    } catch (const std::exception& e) {
+      return fmt::format("RC_PARAMS=\"{}\" is not a valid RapidCheck configuration: {}", env, e.what());
+    }
+    std::istringstream words(env);
+    for (std::string w; words >> w;) {
+      const std::string key = w.substr(0, w.find('='));
+      if (key != "reproduce" && w.find('=') != std::string::npos) unused.push_back(key);
+    }
+  }
+  std::ostringstream swallowed;
+  std::streambuf* const old = std::cerr.rdbuf(swallowed.rdbuf());
+  try {
+    (void)rc::detail::configuration();
+  } catch (...) {
+    std::cerr.rdbuf(old);
+    throw;
+  }
+  std::cerr.rdbuf(old);
+  if (!unused.empty() && !quiet) {
+    std::string keys;
+    for (const auto& k : unused) keys += (keys.empty() ? "" : ", ") + k;
+    std::cerr << "orientcheck gate: RC_PARAMS " << keys
+              << " not used: the gate runs every property at the budgets file's [conformance] cases and seed "
+                 "(of RC_PARAMS it uses reproduce= only)\n";
+  }
+  return "";
+}
+
+std::string plural(std::size_t n, const std::string& one, const std::string& many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
 }
 
 }  // namespace
@@ -424,6 +660,10 @@ std::vector<BackendCatalogue> with_orient_core(std::vector<BackendCatalogue> ext
 
 int run_gate(const GateOptions& o, const std::vector<BackendCatalogue>& backends) {
   add_backend_methods(backends);
+  if (const std::string err = load_rapidcheck_configuration(o.quiet); !err.empty()) {
+    std::cerr << "orientcheck gate: " << err << "\n";
+    return 2;
+  }
   if (!o.write_budgets.empty()) return write_budgets(o, backends);
   if (o.budgets.empty()) {
     std::cerr << "orientcheck gate: --budgets FILE is required (or --write-budgets FILE)\n";
@@ -433,14 +673,19 @@ int run_gate(const GateOptions& o, const std::vector<BackendCatalogue>& backends
   Budgets b;
   try {
     b = parse_budgets(o.budgets);
-    for (const BackendExpectation& e : b.backends)
-      if (!find_backend(backends, e.library, e.precision))
-      {
+    std::string unknown_ids;  // every unknown expected_failures id at once, not one per run
+    for (const BackendExpectation& e : b.backends) {
+      const BackendCatalogue* bc = find_backend(backends, e.library, e.precision);
+      if (!bc) {
         std::string have;
-        for (const BackendCatalogue& bc : backends) have += (have.empty() ? "" : ", ") + bc.library + " " + bc.precision;
+        for (const BackendCatalogue& x : backends) have += (have.empty() ? "" : ", ") + x.library + " " + x.precision;
         throw ConfigError("[error] " + o.budgets + ":" + std::to_string(e.line) + ": [[conformance.backend]] library = \"" +
                           e.library + "\", precision = \"" + e.precision + "\" is not a backend of this gate (it has: " + have + ")");
       }
+      const std::string err = check_expected_ids(*bc, e);
+      unknown_ids += (unknown_ids.empty() || err.empty() ? "" : "\n") + err;
+    }
+    if (!unknown_ids.empty()) throw ConfigError(unknown_ids);
   } catch (const std::exception& e) {
     std::cerr << "orientcheck gate: malformed budgets file " << o.budgets << ":\n" << e.what() << "\n";
     return 2;
@@ -482,21 +727,45 @@ int run_gate(const GateOptions& o, const std::vector<BackendCatalogue>& backends
     return 2;
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::size_t violated = 0, improved = 0, known = 0;
-  for (const Check& c : checks) {
-    violated += c.verdict == Check::Verdict::violated;
-    improved += c.verdict == Check::Verdict::improved;
-    known += c.verdict == Check::Verdict::known_failure;
+  using V = Check::Verdict;
+  const auto count = [&](V v) {
+    return static_cast<std::size_t>(std::count_if(checks.begin(), checks.end(), [v](const Check& c) { return c.verdict == v; }));
+  };
+  const std::size_t passed = count(V::pass), violated = count(V::violated), improved = count(V::improved),
+                    known = count(V::known_failure), na = count(V::not_applicable), nothing = count(V::nothing_checked);
+  // The listing: violations first, then the improvements to accept, then (unless --quiet) what
+  // was not checked or only partly, then the counts.
+  for (const Check& c : checks)
+    if (c.verdict == V::violated) std::cout << "VIOLATED " << c.suite << " " << c.name << "\n  " << c.message << "\n";
+  for (const Check& c : checks)
+    if (c.verdict == V::improved) std::cout << "IMPROVED " << c.suite << " " << c.name << ": " << c.message << "\n";
+  if (!o.quiet) {
+    // n/a: one line per backend and reason (a backend without Euler angles has a dozen such laws).
+    std::vector<std::pair<std::string, std::string>> order;
+    std::map<std::pair<std::string, std::string>, std::vector<std::string>> by_reason;
+    for (const Check& c : checks) {
+      if (c.verdict != V::not_applicable) continue;
+      const auto key = std::make_pair(c.suite, c.message.substr(c.message.rfind("n/a: ", 0) == 0 ? 5 : 0));
+      if (!by_reason.count(key)) order.push_back(key);
+      by_reason[key].push_back(c.name);
+    }
+    for (const auto& key : order) {
+      std::string names;
+      for (const auto& n : by_reason[key]) names += (names.empty() ? "" : ", ") + n;
+      std::cout << fmt::format("N/A      {} ({}): {}: {}\n", key.first, by_reason[key].size(), key.second, names);
+    }
+    for (const Check& c : checks)
+      if (c.verdict == V::nothing_checked) std::cout << "NOTHING CHECKED " << c.suite << " " << c.name << ": " << c.message << "\n";
+    for (const Check& c : checks)
+      if (c.partly) std::cout << "PARTLY CHECKED " << c.suite << " " << c.name << ": " << c.message << "\n";
   }
-  // The summary: violations first, then the improvements to accept, then the counts.
-  for (const Check& c : checks)
-    if (c.verdict == Check::Verdict::violated) std::cout << "VIOLATED " << c.suite << " " << c.name << "\n  " << c.message << "\n";
-  for (const Check& c : checks)
-    if (c.verdict == Check::Verdict::improved) std::cout << "IMPROVED " << c.suite << " " << c.name << ": " << c.message << "\n";
-  std::cout << fmt::format("orientcheck gate: {} checks, {} violated, {} improved, {} known failures ({} properties on {} "
-                           "backends at {} cases, {} accuracy budgets at {} samples; {:.0f} s)\n",
-                           checks.size(), violated, improved, known, checks.size() - b.accuracy.size(), b.backends.size(), b.cases,
-                           b.accuracy.size(), b.samples, secs);
+  std::cout << fmt::format("orientcheck gate: {}: {} ran ({} passed, {} violated, {}, {} improved), {} n/a, {} nothing checked "
+                           "({} on {} at {} cases, {} at {} samples; {:.0f} s)\n",
+                           plural(checks.size(), "check", "checks"), passed + violated + known + improved, passed, violated,
+                           plural(known, "known failure", "known failures"), improved, na, nothing,
+                           plural(checks.size() - b.accuracy.size(), "property", "properties"),
+                           plural(b.backends.size(), "backend", "backends"), b.cases,
+                           plural(b.accuracy.size(), "accuracy budget", "accuracy budgets"), b.samples, secs);
   if (!o.junit.empty() && !cli::write_atomically(o.junit, junit_xml(checks, secs), "orientcheck gate")) return 2;
   return violated > 0 ? 1 : 0;
 }
@@ -534,6 +803,13 @@ int gate_main(int argc, char** argv, std::vector<BackendCatalogue> backends) {
     app.exit(e);
     return 2;
   }
+  // --write-budgets of a user's gate: the user's backends and their own methods (not orient's core,
+  // which is in every gate), and the header names this very command.
+  o.scope = GateOptions::Scope::user;
+  o.command = shell_join(std::vector<std::string>(argv, argv + argc));
+  if (o.libraries.empty())
+    for (const BackendCatalogue& b : backends)
+      if (std::find(o.libraries.begin(), o.libraries.end(), b.library) == o.libraries.end()) o.libraries.push_back(b.library);
   return run_gate(o, with_orient_core(std::move(backends)));
 }
 
