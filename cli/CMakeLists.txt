@@ -39,8 +39,13 @@ gtest_discover_tests(report_tables_test PROPERTIES LABELS accuracy DISCOVERY_TIM
 # The gate's contract (label gate, cmake/CheckGate.cmake): malformed budgets exit 2 naming file and
 # line, a planted violation exits 1 first in the summary and in valid JUnit XML, diff reports a
 # planted regression. The gate on orientcheck itself (reports/budgets.toml) is a step of .ci/run.
+# USER_GATE: a user's gate (gate_main) for a hand-made backend whose laws end in every way a law
+# can (tests/gate/user_gate.cpp): n/a, nothing checked, partly checked, a planted failure.
+add_executable(gate_user_test tests/gate/user_gate.cpp)
+target_link_libraries(gate_user_test PRIVATE orientcheck_gate orientcheck_warnings)
 add_test(NAME gate_contract
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DUSER_GATE=$<TARGET_FILE:gate_user_test>
+          -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gate-contract -P ${PROJECT_SOURCE_DIR}/cmake/CheckGate.cmake)
 set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300)
 
@@ -48,7 +53,7 @@ set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300)
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
 add_test(NAME conformance_small_run
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/conformance-run
-          -DCASES=20 -P ${PROJECT_SOURCE_DIR}/cmake/CheckConformanceRun.cmake)
+          -DCASES=20 -DSEARCH=40 -P ${PROJECT_SOURCE_DIR}/cmake/CheckConformanceRun.cmake)
 set_tests_properties(conformance_small_run PROPERTIES LABELS conformance TIMEOUT 1200)
 foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--no-such-flag" "--properties;nosuchlaw")
   string(REPLACE ";" "_" name "${bad}")
@@ -76,3 +81,37 @@ add_test(NAME accuracy_merge_rejects_malformed
   COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;merge;${PROJECT_SOURCE_DIR}/CMakeLists.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
 set_tests_properties(accuracy_merge_rejects_malformed PROPERTIES LABELS accuracy)
+
+# Standalone reproduction programs of the conformance findings (cli/repro.hpp): the generator
+# (templates in cli/repro/), compiled with the compiler and library flags found here
+# (cli/repro/flags.cmake → repro_flags.hpp). Its test compiles and runs a few repros (label
+# conformance); ORIENTCHECK_REPRO_ALL=1 in the environment also runs every committed finding's.
+include(repro/flags.cmake)
+add_library(orientcheck_repro STATIC repro.cpp repro/templates.cpp)
+target_include_directories(orientcheck_repro PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                             PRIVATE ${ORIENTCHECK_REPRO_FLAGS_DIR})
+target_compile_definitions(orientcheck_repro PRIVATE "ORIENTCHECK_REPRO_CXX=\"${CMAKE_CXX_COMPILER}\"")
+target_link_libraries(orientcheck_repro PRIVATE orient::core orientcheck_warnings)
+set_source_files_properties(repro.cpp repro/templates.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+target_link_libraries(orientcheck PRIVATE orientcheck_repro)
+add_executable(repro_test tests/repro_test.cpp)
+target_link_libraries(repro_test PRIVATE orientcheck_repro orient::core orientcheck_multiprecision nlohmann_json::nlohmann_json orientcheck_warnings
+                                         GTest::gtest_main)
+# traced.hpp's thresholds are checked against the generator's copy (traced.hpp's headers; MPFR for its initializer).
+target_include_directories(repro_test PRIVATE $<TARGET_PROPERTY:orientcheck_properties,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(repro_test PRIVATE "ORIENTCHECK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+                                              "ORIENTCHECK_REPRO_SCRATCH=\"${CMAKE_CURRENT_BINARY_DIR}/repro-test\"")
+set_source_files_properties(tests/repro_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+gtest_discover_tests(repro_test PROPERTIES LABELS conformance TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+
+# The conformance report's sections: a backend with one planted defect per category (documented
+# convention, a second defective Euler convention, a zero quaternion, a defect whose shrunk
+# counterexample understates it, an extreme-magnitude-only defect) lands where it belongs.
+add_executable(conformance_planted_test tests/conformance_planted_test.cpp conformance.cpp)
+target_include_directories(conformance_planted_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(conformance_planted_test PRIVATE orientcheck_backends orientcheck_core_catalogues orientcheck_repro CLI11::CLI11 fmt::fmt
+                                                        nlohmann_json::nlohmann_json GTest::gtest_main orientcheck_warnings)
+set_source_files_properties(tests/conformance_planted_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# One process for the whole suite: its fixture runs the conformance command once.
+add_test(NAME conformance_planted_defects COMMAND conformance_planted_test)
+set_tests_properties(conformance_planted_defects PROPERTIES LABELS conformance TIMEOUT 600)

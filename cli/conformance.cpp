@@ -8,6 +8,7 @@
 // orient's answer computed in MPFR; the worst call is the failure's error. Failures are then
 // grouped into findings (library × function × kind of error) and ranked by severity.
 #include "conformance.hpp"
+#include "repro.hpp"
 #include "write_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -24,23 +27,27 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "orientcheck/backend_list.hpp"
 #include "orientcheck/core_catalogues.hpp"
 #include "orientcheck/registry.hpp"
 #include "orientcheck/traced.hpp"
+#include "orientcheck/worst_case.hpp"
 
 namespace orientcheck::cli {
 namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr const char* schema_id = "orientcheck-conformance/1";
+constexpr const char* schema_id = "orientcheck-conformance/2";
 
 struct Backend {
   std::string library, version, precision;
   std::map<std::string, std::string> library_functions;
   std::function<Registry()> make;
   bool baseline = false;  // orient's own core
+  std::vector<DeclaredConvention> declared;  // the conventions the library documents (backend.hpp)
 };
 
 struct Result {
@@ -53,20 +60,23 @@ struct Result {
   std::string reproduce;
   std::vector<std::string> functions;  // library functions involved
   std::vector<TraceEntry> evidence;    // the replayed case's library calls
-  int worst = -1;                      // index into evidence
+  int worst = -1;                      // index into evidence: the call the shrunk case is blamed on
   bool expected_to_fail = false;
+  WorstCaseSearch search;              // the failed property searched again (worst_case.hpp)
 
   const TraceEntry* worst_entry() const { return worst < 0 ? nullptr : &evidence[static_cast<std::size_t>(worst)]; }
   ErrorKind kind() const { return worst_entry() ? worst_entry()->kind : ErrorKind::agrees; }
-  bool attributed() const { return kind() != ErrorKind::agrees; }
+  bool attributed() const { return kind() != ErrorKind::agrees || !search.by_function.empty(); }
 };
 
-std::vector<Backend> all_backends() {
+std::vector<Backend> all_backends(const ConformanceOptions& o) {
   std::vector<Backend> out;
-  out.push_back({"orient", "0.1.0", "float", {}, [] { return orient_core_catalogue_float(); }, true});
-  out.push_back({"orient", "0.1.0", "double", {}, [] { return orient_core_catalogue_double(); }, true});
+  out.push_back({"orient", "0.1.0", "float", {}, [] { return orient_core_catalogue_float(); }, true, {}});
+  out.push_back({"orient", "0.1.0", "double", {}, [] { return orient_core_catalogue_double(); }, true, {}});
   for (BackendCatalogue& c : third_party_catalogues())
-    out.push_back({c.library, c.version, c.precision, c.library_functions, c.make, false});
+    out.push_back({c.library, c.version, c.precision, c.library_functions, c.make, false, c.declared_conventions});
+  for (const BackendCatalogue& c : o.extra_backends)
+    out.push_back({c.library, c.version, c.precision, c.library_functions, c.make, false, c.declared_conventions});
   // float before double within a library, libraries in alphabetical order after orient.
   std::stable_sort(out.begin(), out.end(), [](const Backend& a, const Backend& b) {
     if (a.baseline != b.baseline) return a.baseline;
@@ -153,13 +163,21 @@ rc::detail::TestParams params_for(const ConformanceOptions& o) {
   rc::detail::TestParams params;
   params.seed = o.seed;
   params.maxSuccess = o.cases;
-  params.maxSize = 100;  // pitfalls.md: larger sizes hit an undefined shift in this RapidCheck
+  params.maxSize = 100;  // docs/references/pitfalls.md: larger sizes hit an undefined shift in this RapidCheck
   return params;
 }
 
 std::string test_id(const Backend& b, const Property& p) { return b.library + "/" + b.precision + "/" + p.id; }
 
-Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams& params) {
+/// A seed of its own for each property's worst-case search: FNV-1a of the test id, mixed with
+/// the run's seed (std::hash is not specified to be stable).
+std::uint64_t search_seed(std::uint64_t seed, const std::string& id) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : id) h = (h ^ c) * 1099511628211ull;
+  return h ^ (seed * 0x9E3779B97F4A7C15ull);
+}
+
+Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
   Result r;
   r.backend = &b;
   r.property = p.id;
@@ -167,25 +185,26 @@ Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams
   r.tolerance = p.tolerance;
   r.expected_to_fail = p.expected_to_fail;
   r.functions = library_functions_of(p, b);
-  const Outcome o = run(p, test_id(b, p), params);
-  r.status = o.status;
-  r.cases = o.cases;
-  r.message = relative_paths(o.message);
-  r.counterexample = o.counterexample;
-  r.reproduce = o.reproduce;
-  if (o.status == Status::fail && o.shrunk_case) {
+  const Outcome out = run(p, test_id(b, p), params);
+  r.status = out.status;
+  r.cases = out.cases;
+  r.message = relative_paths(out.message);
+  r.counterexample = out.counterexample;
+  r.reproduce = out.reproduce;
+  if (out.status == Status::fail && out.shrunk_case) {
     Trace& t = current_trace();
     t.enabled = true;
-    replay(p, test_id(b, p), *o.shrunk_case, [] { current_trace().entries.clear(); }, params);
+    replay(p, test_id(b, p), *out.shrunk_case, [] { current_trace().entries.clear(); }, params);
     t.enabled = false;
     r.evidence = std::move(t.entries);
     t.entries.clear();
-    for (std::size_t i = 0; i < r.evidence.size(); ++i) {
-      const TraceEntry& e = r.evidence[i];
-      const TraceEntry* w = r.worst_entry();
-      const double ee = e.error_eps == e.error_eps ? e.error_eps : 1e300;
-      const double we = w == nullptr ? -1 : (w->error_eps == w->error_eps ? w->error_eps : 1e300);
-      if (w == nullptr || e.kind > w->kind || (e.kind == w->kind && ee > we)) r.worst = static_cast<int>(i);
+    if (const TraceEntry* w = blamed_call(r.evidence, b.declared)) r.worst = static_cast<int>(w - r.evidence.data());
+    if (!b.baseline && o.search_cases > 0 && !p.expected_to_fail) {
+      WorstCaseOptions wo;
+      wo.seed = search_seed(o.seed, test_id(b, p));
+      wo.cases = o.search_cases;
+      wo.climb_evaluations = o.climb_evaluations;
+      r.search = search_worst_case(p, test_id(b, p), b.declared, wo);
     }
   }
   return r;
@@ -211,6 +230,8 @@ std::string reproduce_command(const Result& r, const ConformanceOptions& o) {
 
 std::string canonical_command(const ConformanceOptions& o) {
   std::string s = fmt::format("build/bin/orientcheck conformance --seed {} --cases {}", o.seed, o.cases);
+  if (o.search_cases != ConformanceOptions{}.search_cases) s += fmt::format(" --search-cases {}", o.search_cases);
+  if (o.climb_evaluations != ConformanceOptions{}.climb_evaluations) s += fmt::format(" --climb {}", o.climb_evaluations);
   auto list = [](const std::vector<std::string>& v) {
     std::string j;
     for (const auto& x : v) j += (j.empty() ? "" : ",") + x;
@@ -237,57 +258,169 @@ json entry_json(const TraceEntry& e) {
   return j;
 }
 
-/// A finding: the failures of one library whose worst call is the same function with the same
-/// kind of error, over precisions and laws.
+/// Where a finding belongs in the report.
+enum class Section { defect, extreme, note, difference };
+
+const char* section_name(Section s) {
+  switch (s) {
+    case Section::defect: return "defect";
+    case Section::extreme: return "extreme magnitude";
+    case Section::note: return "convention note";
+    case Section::difference: return "convention difference";
+  }
+  return "?";
+}
+
+Section section_of(BlameCategory c, InputClass cls) {
+  if (c == BlameCategory::convention_note) return Section::note;
+  if (c == BlameCategory::convention_difference) return Section::difference;
+  return cls == InputClass::extreme ? Section::extreme : Section::defect;
+}
+
+/// A finding: the failures of one library blamed on one function, in one section (a defect for
+/// ordinary or near-singular inputs, a defect for extreme magnitudes only, a declared convention,
+/// an undeclared representation difference), over precisions and laws. Its severity is its
+/// worst call's, from the worst-case search (worst_case.hpp), not the shrunk counterexample's.
 struct Finding {
-  std::string library, version, function;
-  ErrorKind kind = ErrorKind::agrees;
+  std::string id, library, version, function;
+  Section section = Section::defect;
+  TraceEntry worst;             // the worst call found (random search, then the climb)
+  const Result* worst_result = nullptr;
+  TraceEntry shrunk;            // the shrunk counterexample's blamed call, when it is this finding's
+  const Result* shrunk_result = nullptr;
   std::vector<const Result*> failures;
-  const Result* representative = nullptr;  // the largest error
+  const DeclaredConvention* convention = nullptr;  // for a convention note
+  int failing_cases = 0;        // failing random cases blamed on the function (all its laws)
+  int cases_searched = 0;       // random cases run by the searches of its laws
+  int climb_improvements = 0;
+  std::map<std::string, int> reasons;  // input reason → failing cases
+  std::set<std::string> precisions;
+  // The standalone reproduction (cli/repro.hpp), when one was written.
+  std::string repro_path, repro_status;  // status: "reproduces", "does not reproduce", "no template", ...
+  bool doubtful = false;        // the repro ran and did not reproduce: not ranked
 };
+
+std::string slug(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out.substr(0, 48);
+}
+
+std::string finding_id(const std::string& library, const std::string& capability, const std::string& function, Section s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : library + "|" + function + "|" + section_name(s)) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{}-{}{}-{:06x}", library, slug(capability), s == Section::extreme ? "-extreme" : "", h & 0xffffff);
+}
+
+bool worse(const TraceEntry& a, const TraceEntry& b) {
+  if (a.kind != b.kind) return a.kind > b.kind;
+  return error_score(a) > error_score(b);
+}
 
 std::vector<Finding> findings_of(const std::vector<Result>& results) {
   std::map<std::tuple<std::string, std::string, int>, Finding> groups;
+  const auto group = [&](const Result& r, const TraceEntry& e, BlameCategory c) -> Finding& {
+    const Section sec = section_of(c, e.input_class);
+    const std::string fn = function_of(e, r);
+    Finding& f = groups[{r.backend->library, fn, static_cast<int>(sec)}];
+    if (f.id.empty()) {
+      f.id = finding_id(r.backend->library, e.capability, fn, sec);
+      f.library = r.backend->library;
+      f.version = r.backend->version;
+      f.function = fn;
+      f.section = sec;
+      f.worst = e;
+      f.worst_result = &r;
+      if (sec == Section::note) f.convention = explaining(e, r.backend->declared);
+    }
+    if (std::find(f.failures.begin(), f.failures.end(), &r) == f.failures.end()) {
+      f.failures.push_back(&r);
+      f.cases_searched += r.search.cases_run;
+    }
+    f.precisions.insert(r.backend->precision);
+    if (worse(e, f.worst)) {
+      f.worst = e;
+      f.worst_result = &r;
+    }
+    return f;
+  };
   for (const Result& r : results) {
-    if (r.status != Status::fail || r.backend->baseline || !r.attributed()) continue;
-    const TraceEntry& w = *r.worst_entry();
-    const std::string fn = function_of(w, r);
-    Finding& f = groups[{r.backend->library, fn, severity(w.kind)}];
-    f.library = r.backend->library;
-    f.version = r.backend->version;
-    f.function = fn;
-    f.kind = w.kind;
-    f.failures.push_back(&r);
-    const auto err = [](const Result* x) {
-      const TraceEntry* e = x->worst_entry();
-      if (e == nullptr) return 0.0;
-      return e->error_eps == e->error_eps ? e->error_eps : 1e300;
-    };
-    if (f.representative == nullptr || err(&r) > err(f.representative)) f.representative = &r;
+    if (r.status != Status::fail || r.backend->baseline || r.expected_to_fail) continue;
+    if (const TraceEntry* w = r.worst_entry()) {
+      Finding& f = group(r, *w, category_of(*w, r.backend->declared));
+      if (f.shrunk_result == nullptr) {
+        f.shrunk = *w;
+        f.shrunk_result = &r;
+      }
+    }
+    for (const auto& [key, fw] : r.search.by_function) {
+      const auto cat = static_cast<BlameCategory>(std::get<2>(key));
+      Finding& f = group(r, fw.worst, cat);
+      f.failing_cases += fw.failing_cases;
+      f.climb_improvements += fw.climb_improvements;
+      const auto rs = r.search.reasons.find({std::get<0>(key), fw.worst.input_class == InputClass::extreme, std::get<2>(key)});
+      if (rs != r.search.reasons.end() && static_cast<InputClass>(std::get<1>(key)) == fw.worst.input_class)
+        for (const auto& [reason, n] : rs->second) f.reasons[reason] += n;
+    }
   }
   std::vector<Finding> out;
-  for (auto& [key, f] : groups) out.push_back(std::move(f));
+  for (auto& [key, f] : groups) {
+    f.worst.retry = nullptr;  // the search is over
+    f.shrunk.retry = nullptr;
+    out.push_back(std::move(f));
+  }
   std::stable_sort(out.begin(), out.end(), [](const Finding& a, const Finding& b) {
-    if (a.kind != b.kind) return a.kind > b.kind;
+    if (a.section != b.section) return a.section < b.section;
+    if (a.section == Section::defect || a.section == Section::extreme) {
+      if (a.worst.kind != b.worst.kind) return a.worst.kind > b.worst.kind;
+      if (error_score(a.worst) != error_score(b.worst)) return error_score(a.worst) > error_score(b.worst);
+    }
     if (a.library != b.library) return a.library < b.library;
     return a.function < b.function;
   });
   return out;
 }
 
+std::string join_set(const std::set<std::string>& s) {
+  std::string out;
+  for (const auto& x : s) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+std::string error_text(const TraceEntry& e, const std::string& precision) {
+  if (!(e.error == e.error)) return "NaN/Inf";
+  return fmt::format("{:.3g} ({}; {:.3g} ε of {})", e.error, e.measure, e.error_eps, precision);
+}
+
+/// Where the function fails, in words, from the worst-case search.
+std::string where_text(const Finding& f) {
+  if (f.failing_cases == 0)
+    return fmt::format("only in the shrunk counterexample: the search's {} random cases of its laws did not fail on it again",
+                       f.cases_searched);
+  std::vector<std::pair<int, std::string>> rs;
+  for (const auto& [reason, n] : f.reasons) rs.push_back({n, reason});
+  std::sort(rs.begin(), rs.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+  std::string list;
+  for (std::size_t i = 0; i < rs.size() && i < 4; ++i) list += (list.empty() ? "" : ", ") + fmt::format("{} ({})", rs[i].second, rs[i].first);
+  if (rs.size() > 4) list += ", …";
+  const bool only_ordinary = rs.size() == 1 && rs[0].second == "ordinary input";
+  return fmt::format("{} of {} random cases of its laws fail on it{}: {}", f.failing_cases, f.cases_searched,
+                     only_ordinary ? ", all for ordinary inputs" : "", list);
+}
+
 std::string finding_sentence(const Finding& f) {
-  const Result& r = *f.representative;
-  const TraceEntry& w = *r.worst_entry();
-  std::set<std::string> precisions;
-  for (const Result* x : f.failures) precisions.insert(x->backend->precision);
-  std::string prec;
-  for (const auto& p : precisions) prec += (prec.empty() ? "" : ", ") + p;
-  std::string err = w.error == w.error ? fmt::format("{:.3g} ({}; {:.3g} ε of {})", w.error, w.measure, w.error_eps,
-                                                     r.backend->precision)
-                                       : std::string("NaN/Inf");
-  return fmt::format("{} {} ({}): `{}` — {}: error {} at input {}; observed {}, orient in MPFR: {}{}", f.library, f.version,
-                     prec, f.function, to_string(f.kind), err, w.inputs, w.observed,
-                     w.expected.empty() ? "(none)" : w.expected, w.note.empty() ? "" : " [" + w.note + "]");
+  const std::string prec = join_set(f.precisions);
+  const std::string precision = f.worst_result ? f.worst_result->backend->precision : prec;
+  std::string s = fmt::format("{} {} ({}): `{}` — {}: worst error {} for {} input {}; observed {}, orient in MPFR: {}{}", f.library,
+                              f.version, prec, f.function, to_string(f.worst.kind), error_text(f.worst, precision),
+                              to_string(f.worst.input_class), f.worst.inputs, f.worst.observed,
+                              f.worst.expected.empty() ? "(none)" : f.worst.expected,
+                              f.worst.note.empty() ? "" : " [" + f.worst.note + "]");
+  return s;
 }
 
 std::string md_escape(const std::string& s) {
@@ -300,6 +433,14 @@ std::string md_escape(const std::string& s) {
   return out;
 }
 
+json worst_json(const TraceEntry& e) {
+  json j = entry_json(e);
+  j["input_class"] = to_string(e.input_class);
+  j["input_reason"] = e.input_reason.empty() ? "ordinary input" : e.input_reason;
+  if (!e.convention.empty()) j["convention"] = e.convention;
+  if (e.representation) j["representation_difference"] = true;
+  return j;
+}
 
 json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends, const std::vector<Result>& results,
                const std::vector<Finding>& findings) {
@@ -308,16 +449,23 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
   j["provenance"] = {{"command", canonical_command(o)},
                      {"seed", o.seed},
                      {"cases", o.cases},
+                     {"search_cases", o.search_cases},
+                     {"climb_evaluations", o.climb_evaluations},
                      {"max_size", 100},
                      {"compiler", std::string("g++ ") + __VERSION__},
                      {"reference", "orient evaluated in Boost.Multiprecision mpfr_float_backend<40> (134 bits)"}};
   json libs = json::array();
-  for (const Backend& b : backends)
+  for (const Backend& b : backends) {
+    json conv = json::array();
+    for (const DeclaredConvention& d : b.declared)
+      conv.push_back({{"key", d.key}, {"statement", d.statement}, {"evidence", d.evidence}});
     libs.push_back({{"library", b.library},
                     {"library_version", b.version},
                     {"precision", b.precision},
                     {"baseline", b.baseline},
-                    {"functions", b.library_functions}});
+                    {"functions", b.library_functions},
+                    {"declared_conventions", conv}});
+  }
   j["libraries"] = libs;
   json rs = json::array();
   for (const Result& r : results) {
@@ -346,7 +494,9 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
                       {"value", w->error},
                       {"eps", w->error_eps},
                       {"observed", w->observed},
-                      {"expected", w->expected}};
+                      {"expected", w->expected},
+                      {"category", to_string(category_of(*w, r.backend->declared))},
+                      {"input_class", to_string(w->input_class)}};
       } else {
         x["error"] = {{"kind", "unknown"}, {"severity", 0}};
       }
@@ -354,6 +504,10 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
       json ev = json::array();
       for (const TraceEntry& e : r.evidence) ev.push_back(entry_json(e));
       x["evidence"] = ev;
+      if (!r.backend->baseline)
+        x["search"] = {{"cases", r.search.cases_run},
+                       {"failing_cases", r.search.failing_cases},
+                       {"not_attributed", r.search.not_attributed}};
       x["reproduce"] = {{"command", reproduce_command(r, o)}, {"rc_params", "reproduce=" + r.reproduce}};
     }
     rs.push_back(x);
@@ -364,18 +518,65 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
   for (const Finding& f : findings) {
     json laws = json::array();
     for (const Result* r : f.failures) laws.push_back(r->backend->precision + " " + r->property);
-    fs.push_back({{"rank", ++rank},
-                  {"library", f.library},
-                  {"library_version", f.version},
-                  {"function", f.function},
-                  {"kind", to_string(f.kind)},
-                  {"severity", severity(f.kind)},
-                  {"summary", finding_sentence(f)},
-                  {"failures", laws},
-                  {"reproduce", reproduce_command(*f.representative, o)}});
+    json reasons = json::object();
+    for (const auto& [reason, n] : f.reasons) reasons[reason] = n;
+    const bool ranked = (f.section == Section::defect || f.section == Section::extreme) && !f.doubtful;
+    json x = {{"id", f.id},
+              {"rank", ranked ? json(++rank) : json(nullptr)},
+              {"section", section_name(f.section)},
+              {"library", f.library},
+              {"library_version", f.version},
+              {"precisions", f.precisions},
+              {"function", f.function},
+              {"kind", to_string(f.worst.kind)},
+              {"severity", severity(f.worst.kind)},
+              {"input_class", to_string(f.worst.input_class)},
+              {"summary", finding_sentence(f)},
+              {"where", where_text(f)},
+              {"worst", worst_json(f.worst)},
+              {"worst_precision", f.worst_result ? f.worst_result->backend->precision : ""},
+              {"shrunk", f.shrunk_result ? worst_json(f.shrunk) : json(nullptr)},
+              {"failing_cases", f.failing_cases},
+              {"cases_searched", f.cases_searched},
+              {"climb_improvements", f.climb_improvements},
+              {"reasons", reasons},
+              {"failures", laws},
+              {"reproduce", reproduce_command(f.shrunk_result ? *f.shrunk_result : *f.worst_result, o)}};
+    if (f.convention != nullptr)
+      x["convention"] = {{"key", f.convention->key}, {"statement", f.convention->statement}, {"evidence", f.convention->evidence}};
+    if (!f.repro_path.empty() || !f.repro_status.empty())
+      x["repro"] = {{"path", f.repro_path}, {"outcome", f.repro_status}};
+    if (f.doubtful) x["doubtful"] = true;
+    fs.push_back(x);
   }
   j["findings"] = fs;
   return j;
+}
+
+void finding_markdown(std::ostringstream& s, const Finding& f, const ConformanceOptions& o, int rank) {
+  const std::string precision = f.worst_result ? f.worst_result->backend->precision : "";
+  s << (rank > 0 ? std::to_string(rank) + ". " : "- ") << "**" << to_string(f.worst.kind) << "** — " << f.library << " "
+    << f.version << " (" << join_set(f.precisions) << "): `" << md_escape(f.function) << "` — worst error "
+    << md_escape(error_text(f.worst, precision)) << ", " << to_string(f.worst.input_class) << " input";
+  if (!f.worst.input_reason.empty()) s << " (" << md_escape(f.worst.input_reason) << ")";
+  s << "  \n   id `" << f.id << "`  \n";
+  s << "   - where: " << md_escape(where_text(f)) << "\n";
+  s << "   - worst input: " << md_escape(f.worst.inputs) << "; observed " << md_escape(f.worst.observed) << "; orient in MPFR "
+    << md_escape(f.worst.expected.empty() ? "(none)" : f.worst.expected) << (f.worst.note.empty() ? "" : " [" + md_escape(f.worst.note) + "]")
+    << (f.climb_improvements > 0 ? fmt::format(" (after {} climbing steps)", f.climb_improvements) : std::string()) << "\n";
+  if (f.shrunk_result != nullptr)
+    s << "   - shrunk counterexample (" << f.shrunk_result->backend->precision << " `" << f.shrunk_result->property
+      << "`): " << md_escape(f.shrunk.inputs) << " → " << md_escape(error_text(f.shrunk, f.shrunk_result->backend->precision))
+      << ", " << to_string(f.shrunk.kind) << "\n";
+  if (f.convention != nullptr)
+    s << "   - documented: " << md_escape(f.convention->statement) << " — `" << md_escape(f.convention->evidence) << "`\n";
+  s << "   - laws: ";
+  for (std::size_t i = 0; i < f.failures.size(); ++i)
+    s << (i ? ", " : "") << "`" << f.failures[i]->property << "` (" << f.failures[i]->backend->precision << ")";
+  s << "\n   - reproduce: `" << reproduce_command(f.shrunk_result ? *f.shrunk_result : *f.worst_result, o) << "`";
+  if (!f.repro_path.empty()) s << "; standalone: [" << f.repro_path << "](" << f.repro_path << ") (" << f.repro_status << ")";
+  else if (!f.repro_status.empty()) s << "; standalone: " << f.repro_status;
+  s << "\n";
 }
 
 std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend>& backends,
@@ -384,14 +585,25 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
   s << "# Conformance report\n\n"
     << "The property catalogue (properties/README.md) run unchanged against orient's core and every third-party "
        "library adapter (properties/backends/), at a fixed seed. Every failure's shrunk counterexample was replayed "
-       "with each library call recorded beside orient's answer for the same inputs in MPFR (134 bits); the error of "
-       "a failure is its worst call. Generated by:\n\n"
+       "with each library call recorded beside orient's answer for the same inputs in MPFR (134 bits), and every "
+       "failed property was searched again for its worst error: "
+    << o.search_cases << " more random cases of its own generators, then a hill climb of " << o.climb_evaluations
+    << " re-evaluations from the worst call (properties/include/orientcheck/worst_case.hpp). A finding's severity is "
+       "that worst error, proven against MPFR at that input; the shrunk counterexample is kept for the reproduction. "
+       "Generated by:\n\n"
     << "    " << canonical_command(o) << "\n\n"
     << "Seed " << o.seed << ", " << o.cases << " cases per property (RapidCheck max_size 100). Nothing in the "
-    << "catalogue is loosened per library. A failure is *attributed* to the library when a call in the replayed case "
+    << "catalogue is loosened per library. A failure is *attributed* to the library when a call in a failing case "
     << "is more than " << agrees_ulps << " ε from the MPFR reference; kinds, by severity: NaN/Inf > garbage "
-    << "(non-unit by > 1e-3, or a wrong algebraic value) > wrong rotation (> 1e-3 rad) > wrong branch (right "
-    << "rotation, angles outside the promised ranges) > lost precision (> " << agrees_ulps << " ε).\n\n";
+    << "(non-unit by > 1e-3, or a wrong algebraic value) > wrong rotation (> 1e-3 rad) > wrong branch > lost precision "
+    << "(> " << agrees_ulps << " ε). Input classes (properties/include/orientcheck/trace_inputs.hpp): *ordinary*, "
+    << "*near-singular* (within 1e-3 of gimbal lock, of the identity or a half turn, keys or vectors within 1e-3 rad of "
+    << "each other or of opposite directions, magnitudes outside [1e-3, 1e3]) and *extreme magnitude* (subnormal or "
+    << "non-finite components, squared norms that under- or overflow). Defects for ordinary and near-singular inputs "
+    << "are ranked by their worst error; extreme-magnitude ones follow apart. A failure explained by a convention the "
+    << "library documents (each adapter declares them with the quoted header line) is a *convention note*; the right "
+    << "rotation in another representation that the library does not document is a *convention difference*. Neither "
+    << "is ranked as a defect.\n\n";
 
   // ---- summary ----
   s << "## Summary\n\n| library | version | precision | pass | fail | n/a | error |\n|---|---|---|---:|---:|---:|---:|\n";
@@ -405,25 +617,70 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
     s << "| " << b.library << (b.baseline ? " (baseline)" : "") << " | " << b.version << " | " << b.precision << " | "
       << pass << " | " << fail << " | " << na << " | " << err << " |\n";
   }
-
-  // ---- findings ----
-  s << "\n## Findings, most severe first\n\n";
-  if (findings.empty()) s << "None.\n";
-  int rank = 0;
+  s << "\nFindings per library and section (a finding is one library function in one section, over its laws and "
+       "precisions; defects split by the class of their worst input):\n\n"
+       "| library | defects, ordinary | defects, near-singular | extreme magnitude | convention notes | convention "
+       "differences | doubtful |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  std::map<std::string, std::array<int, 6>> counts;
   for (const Finding& f : findings) {
-    s << ++rank << ". **" << to_string(f.kind) << "** — " << md_escape(finding_sentence(f)) << "  \n   Laws: ";
-    for (std::size_t i = 0; i < f.failures.size(); ++i)
-      s << (i ? ", " : "") << "`" << f.failures[i]->property << "` (" << f.failures[i]->backend->precision << ")";
-    s << "  \n   Reproduce: `" << reproduce_command(*f.representative, o) << "`\n";
+    auto& c = counts[f.library];
+    if (f.doubtful) ++c[5];
+    else if (f.section == Section::defect) ++c[f.worst.input_class == InputClass::ordinary ? 0 : 1];
+    else if (f.section == Section::extreme) ++c[2];
+    else if (f.section == Section::note) ++c[3];
+    else ++c[4];
+  }
+  std::array<int, 6> total{};
+  for (const auto& [lib, c] : counts) {
+    s << "| " << lib;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      s << " | " << c[i];
+      total[i] += c[i];
+    }
+    s << " |\n";
+  }
+  s << "| **all**";
+  for (int t : total) s << " | **" << t << "**";
+  s << " |\n";
+
+  const auto section = [&](Section sec, const char* title, const char* intro, bool ranked) {
+    s << "\n## " << title << "\n\n" << intro << "\n\n";
+    int rank = 0, n = 0;
+    for (const Finding& f : findings) {
+      if (f.section != sec || f.doubtful) continue;
+      ++n;
+      finding_markdown(s, f, o, ranked ? ++rank : 0);
+    }
+    if (n == 0) s << "None.\n";
+  };
+  section(Section::defect, "Findings: defects for ordinary and near-singular inputs, worst first",
+          "Ranked by the kind of the worst error found, then its size in ε.", true);
+  section(Section::extreme, "Findings for extreme magnitudes only",
+          "Defects whose failing inputs all have subnormal or non-finite components or squared norms outside the normal "
+          "range: real, but rarely worth a maintainer's time. Ranked the same way.",
+          true);
+  section(Section::note, "Convention notes (documented, not defects)",
+          "Failures that a convention the library documents explains; the adapter declares it with the quoted line.", false);
+  section(Section::difference, "Convention differences (undocumented, not ranked as defects)",
+          "The right rotation in another representation (an angle range, a branch, a lock threshold) that the library "
+          "does not document: worth a line in its documentation, not a bug report.",
+          false);
+  bool any_doubtful = false;
+  for (const Finding& f : findings)
+    if (f.doubtful) any_doubtful = true;
+  if (any_doubtful) {
+    s << "\n## Doubtful (the standalone reproduction did not reproduce)\n\n";
+    for (const Finding& f : findings)
+      if (f.doubtful) finding_markdown(s, f, o, 0);
   }
   int unattributed = 0;
   for (const Result& r : results)
-    if (r.status == Status::fail && !r.backend->baseline && !r.attributed()) ++unattributed;
+    if (r.status == Status::fail && !r.backend->baseline && !r.attributed() && !r.expected_to_fail) ++unattributed;
   if (unattributed > 0) {
-    s << "\nFailures not attributed to the library (every call within " << agrees_ulps
-      << " ε of the MPFR reference — the law, not the library, would be at fault; see details):\n\n";
+    s << "\n## Failures not attributed to the library\n\nEvery call within " << agrees_ulps
+      << " ε of the MPFR reference — the law, not the library, would be at fault; see details:\n\n";
     for (const Result& r : results)
-      if (r.status == Status::fail && !r.backend->baseline && !r.attributed())
+      if (r.status == Status::fail && !r.backend->baseline && !r.attributed() && !r.expected_to_fail)
         s << "- " << r.backend->library << " " << r.backend->precision << " `" << r.property << "`\n";
   }
 
@@ -483,6 +740,88 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
   return s.str();
 }
 
+/// The standalone reproduction of every defect finding (cli/repro.hpp): written into a staging
+/// directory beside the repro directory, compiled against the library alone and run; the staging
+/// directory replaces the old one only when every program was written (compile failures and
+/// programs that do not reproduce are outcomes, not errors). A finding whose program ran and did
+/// not reproduce is doubtful: it is listed apart and not ranked.
+bool write_repros(const ConformanceOptions& o, std::vector<Finding>& findings) {
+  namespace fs = std::filesystem;
+  if (o.repro_dir == "-") {
+    for (Finding& f : findings)
+      if (f.section == Section::defect || f.section == Section::extreme) f.repro_status = "not generated (--repro-dir -)";
+    return true;
+  }
+  const fs::path dir = o.repro_dir.empty() ? fs::path(o.out_dir) / "repro" : fs::path(o.repro_dir);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    std::cerr << "orientcheck conformance: " << dir.string() << " exists and is not a directory\n";
+    return false;
+  }
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  const fs::path staging = parent / fmt::format(".{}.staging-{}", dir.filename().string(), ::getpid());
+  const fs::path scratch = fs::temp_directory_path(ec) / fmt::format("orientcheck-repro-{}", ::getpid());
+  fs::remove_all(staging, ec);
+  fs::create_directories(staging, ec);
+  if (ec) {
+    std::cerr << "orientcheck conformance: cannot create " << staging.string() << ": " << ec.message() << "\n";
+    return false;
+  }
+  int written = 0, reproduced = 0;
+  for (Finding& f : findings) {
+    if (f.section != Section::defect && f.section != Section::extreme) continue;
+    ReproRequest q;
+    q.library = f.library;
+    q.version = f.version;
+    q.precision = f.worst_result->backend->precision;
+    q.capability = f.worst.capability;
+    q.functions = f.worst.functions;
+    q.inputs = f.worst.inputs;
+    q.observed = f.worst.observed;
+    q.expected = f.worst.expected;
+    q.measure = f.worst.measure;
+    q.error = f.worst.error;
+    q.kind = static_cast<int>(f.worst.kind);
+    q.finding_id = f.id;
+    std::string why;
+    if (!repro_source(q, why)) {
+      f.repro_status = "no standalone program: " + why;
+      continue;
+    }
+    const ReproOutcome out = write_compile_run(q, staging.string(), scratch.string());
+    if (!out.generated) {
+      f.repro_status = "not written: " + out.log.substr(0, 200);
+      continue;
+    }
+    ++written;
+    const fs::path rel = fs::relative(fs::path(out.path), staging, ec);
+    f.repro_path = (fs::path(o.repro_dir.empty() ? "repro" : dir.filename().string()) / rel).generic_string();
+    if (!out.compiled) {
+      f.repro_status = "did not compile (see the program's comment for the command)";
+    } else if (out.reproduced) {
+      f.repro_status = "compiled and run: reproduces";
+      ++reproduced;
+    } else if (out.exit_code == 0) {
+      f.repro_status = "compiled and run: does NOT reproduce";
+      f.doubtful = true;
+    } else {
+      f.repro_status = fmt::format("compiled, but the program failed (exit {})", out.exit_code);
+    }
+  }
+  fs::remove_all(scratch, ec);
+  const fs::path old = parent / fmt::format(".{}.old-{}", dir.filename().string(), ::getpid());
+  if (fs::exists(dir, ec)) fs::rename(dir, old, ec);
+  fs::rename(staging, dir, ec);
+  if (ec) {
+    std::cerr << "orientcheck conformance: cannot move " << staging.string() << " to " << dir.string() << ": " << ec.message() << "\n";
+    return false;
+  }
+  fs::remove_all(old, ec);
+  std::cerr << fmt::format("{} standalone reproductions in {} ({} reproduce)\n", written, dir.string(), reproduced);
+  return true;
+}
+
 }  // namespace
 
 int run_conformance(const ConformanceOptions& o) {
@@ -490,7 +829,7 @@ int run_conformance(const ConformanceOptions& o) {
     std::cerr << "orientcheck conformance: --cases must be at least 1\n";
     return 2;
   }
-  const std::vector<Backend> every = all_backends();
+  const std::vector<Backend> every = all_backends(o);
   if (o.list) {
     for (const Backend& b : every) std::cout << b.library << " " << b.version << " " << b.precision << "\n";
     return 0;
@@ -515,6 +854,21 @@ int run_conformance(const ConformanceOptions& o) {
     return 2;
   }
 
+  // RapidCheck's global configuration prints "Using configuration: seed=..." when it is first
+  // loaded: a seed this command does not use (every property runs at --seed), so the line is
+  // swallowed here rather than left to confuse the reader of the run's output.
+  {
+    std::ostringstream swallowed;
+    std::streambuf* const old = std::cerr.rdbuf(swallowed.rdbuf());
+    try {
+      (void)rc::detail::configuration();
+    } catch (...) {
+      std::cerr.rdbuf(old);
+      std::cerr << "orientcheck conformance: RC_PARAMS is not a valid RapidCheck configuration\n";
+      return 2;
+    }
+    std::cerr.rdbuf(old);
+  }
   const rc::detail::TestParams params = params_for(o);
   std::vector<Result> results;
   results.reserve(backends.size() * 300);
@@ -527,7 +881,7 @@ int run_conformance(const ConformanceOptions& o) {
     for (const Property& p : reg.properties()) {
       if (!selected(o.properties, p.id)) continue;
       ++matched;
-      Result r = run_one(b, p, params);
+      Result r = run_one(b, p, params, o);
       // A known-defective method (orient's slide-46 literal) must fail its known laws.
       if (r.expected_to_fail) r.status = r.status == Status::fail ? Status::pass : Status::fail;
       (r.status == Status::pass ? pass : r.status == Status::not_applicable ? na : fail)++;
@@ -550,9 +904,10 @@ int run_conformance(const ConformanceOptions& o) {
     std::cerr << "orientcheck conformance: no property matches --properties\n";
     return 2;
   }
-  const std::vector<Finding> findings = findings_of(results);
+  std::vector<Finding> findings = findings_of(results);
   const std::string json_path = o.json_path.empty() ? o.out_dir + "/conformance.json" : o.json_path;
   const std::string md_path = o.markdown_path.empty() ? o.out_dir + "/conformance.md" : o.markdown_path;
+  if (!write_repros(o, findings)) return 2;
   if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings).dump(1) + "\n", "orientcheck conformance"))
     return 2;
   if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings), "orientcheck conformance")) return 2;
@@ -573,6 +928,13 @@ void add_conformance_command(CLI::App& app, int& exit_code) {
       "conformance", "Run the property catalogue on orient's core and every library backend; write a report");
   sub->add_option("--seed", options->seed, "RapidCheck seed of every property")->capture_default_str();
   sub->add_option("--cases", options->cases, "Successful cases per property")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--search-cases", options->search_cases,
+                  "Random cases of each failed property's worst-case search (0: report the shrunk case only)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  sub->add_option("--climb", options->climb_evaluations, "Hill-climb re-evaluations per blamed function and input class")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   sub->add_option("--libraries", options->libraries, "Only these libraries (comma-separated; orient is the core)")
       ->delimiter(',');
   sub->add_option("--precisions", options->precisions, "Only these precisions: float, double")->delimiter(',');
@@ -580,6 +942,8 @@ void add_conformance_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   sub->add_option("--out-dir", options->out_dir, "Directory for conformance.json and conformance.md")->capture_default_str();
   sub->add_option("--json", options->json_path, "JSON output file ('-': none)");
+  sub->add_option("--repro-dir", options->repro_dir,
+                  "Directory for the findings' standalone reproduction programs (default <out-dir>/repro; '-': none)");
   sub->add_option("--markdown", options->markdown_path, "Markdown output file ('-': none)");
   sub->add_flag("--list", options->list, "List the backends and exit");
   sub->add_flag("-v,--verbose", options->verbose, "Print each failure with its replayed library calls on stderr");

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "orientcheck/backend_catalogue.hpp"
+
 namespace CLI {
 class App;
 }
@@ -16,14 +18,20 @@ namespace orientcheck::cli {
 struct ConformanceOptions {
   std::uint64_t seed = 20261213;   // RapidCheck seed of every property
   int cases = 1000;                // successful cases per property
+  int search_cases = 1000;         // random cases of a failed property's worst-case search (0: none)
+  int climb_evaluations = 400;     // hill-climb re-evaluations per blamed function and class
   std::vector<std::string> libraries;   // empty: all (and orient's core)
   std::vector<std::string> precisions;  // empty: all
   std::vector<std::string> properties;  // empty: all; an entry ending in '*' is a prefix
   std::string out_dir = "reports";      // conformance.json and conformance.md go here
   std::string json_path;                // overrides out_dir/conformance.json ("-": none)
   std::string markdown_path;            // overrides out_dir/conformance.md ("-": none)
+  std::string repro_dir;                // standalone repro programs; default out_dir/repro ("-": none)
   bool list = false;                    // list the backends and exit
   bool verbose = false;                 // print each failure's account on stderr
+  /// Backends besides the built-in ones (not a command-line option: for tests, e.g. a backend
+  /// with planted defects, cli/tests/conformance_planted_test.cpp).
+  std::vector<BackendCatalogue> extra_backends;
 };
 
 /// Register the subcommand on `app`; the callback runs it and stores the exit code.

@@ -33,6 +33,19 @@
 
 namespace orientcheck::cli {
 namespace {
+/// The conformance findings the study ranks: defects for ordinary and near-singular inputs
+/// (schema orientcheck-conformance/2: "section" == "defect", with a rank), worst first.
+nlohmann::ordered_json ranked_defects(const nlohmann::ordered_json& findings) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  if (!findings.is_array()) return out;
+  for (const auto& f : findings)
+    if (f.is_object() && f.value("section", std::string()) == "defect" && f.contains("rank") && !f["rank"].is_null())
+      out.push_back(f);
+  return out;
+}
+}  // namespace
+
+namespace {
 
 using json = nlohmann::ordered_json;
 namespace acc = orientcheck::accuracy;
@@ -703,7 +716,7 @@ class Report {
       if (n < libs.size()) l += fmt::format("; the others reach at most {} rad", sci(std::get<0>(libs[n])));
       lines.push_back(l + " (library nlerps excluded: approximations by design).");
     }
-    const json& findings = member(c_.in.conformance, "findings");
+    const json findings = ranked_defects(member(c_.in.conformance, "findings"));
     if (findings.is_array() && !findings.empty()) {
       const json& f = findings[0];
       std::set<std::string> found_in;
@@ -1428,8 +1441,9 @@ class Report {
     s += "pass / fail / n/a (the library lacks the capability) / error (the property could not run), counted over the "
          "catalogue's properties.\n\n";
 
-    const json& findings = member(conf, "findings");
-    if (!findings.is_array() || findings.empty()) return s + "No findings in third-party libraries.\n\n";
+    const json& all_findings = member(conf, "findings");
+    const json findings = ranked_defects(all_findings);
+    if (!findings.is_array() || findings.empty()) return s + "No defects found in third-party libraries.\n\n";
     const std::size_t top = std::min<std::size_t>(30, findings.size());
     Table f{"findings",
             {"#", "library", "function", "kind", "sev.", "what", "reproduce"},
@@ -1458,7 +1472,14 @@ class Report {
                         std::string("`") + text(g, "function") + "`", text(g, "kind"), text(g, "severity"), what,
                         std::string("`") + one_line(text(g, "reproduce")) + "`"});
     }
-    s += fmt::format("### Findings in third-party libraries, most severe first (top {} of {})\n\n", top, findings.size());
+    std::map<std::string, int> sections;
+    for (const json& g : all_findings) ++sections[text(g, "section")];
+    s += fmt::format("### Defects in third-party libraries for ordinary and near-singular inputs, worst first (top {} of {})\n\n",
+                     top, findings.size());
+    s += fmt::format("Besides these, [conformance.md](conformance.md) lists {} defects for extreme magnitudes only, {} "
+                     "convention notes (documented behaviour) and {} convention differences (undocumented, the right "
+                     "rotation in another representation), none of them ranked here.\n\n",
+                     sections["extreme magnitude"], sections["convention note"], sections["convention difference"]);
     s += emit(std::move(f), {c_.in.conformance_command});
     s += "Severity: 5 NaN/Inf, 4 garbage, 3 wrong rotation, 2 wrong branch, 1 lost precision (reports/README.md). Each "
          "reproduce command reruns the representative failure alone with the same seed and prints its evidence. "

@@ -1,9 +1,11 @@
 # A small conformance run, twice with the same seed: it must complete (exit 0: orient's own
 # core passes every law; third-party findings do not fail it), write both reports, and give
 # byte-identical JSON and Markdown both times (the report is deterministic).
-#   cmake -DTOOL=<orientcheck> -DOUT=<dir> -DCASES=<n> -P CheckConformanceRun.cmake
+#   cmake -DTOOL=<orientcheck> -DOUT=<dir> -DCASES=<n> -DSEARCH=<n> -P CheckConformanceRun.cmake
+# (SEARCH: the worst-case search's random cases and climb evaluations per failed property, small here)
 foreach(run IN ITEMS a b)
-  execute_process(COMMAND "${TOOL}" conformance --cases ${CASES} --out-dir "${OUT}/${run}"
+  execute_process(COMMAND "${TOOL}" conformance --cases ${CASES} --search-cases ${SEARCH} --climb ${SEARCH} --repro-dir -
+                          --out-dir "${OUT}/${run}"
                   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "orientcheck conformance exited with ${rc}:\n${out}\n${err}")
@@ -23,7 +25,7 @@ foreach(f IN ITEMS conformance.json conformance.md)
 endforeach()
 file(READ "${OUT}/a/conformance.json" json_text)
 string(JSON schema GET "${json_text}" schema)
-if(NOT schema STREQUAL "orientcheck-conformance/1")
+if(NOT schema STREQUAL "orientcheck-conformance/2")
   message(FATAL_ERROR "conformance.json has schema '${schema}'")
 endif()
 message(STATUS "conformance run deterministic; schema ${schema}")

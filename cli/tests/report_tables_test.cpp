@@ -89,7 +89,7 @@ ReportInputs inputs(const std::string& out_dir) {
                     {"ns_per_interp", ns}});
   in.bench = {{"context", {{"orientcheck_cpu", "test cpu"}, {"num_cpus", 2}, {"library_build_type", "debug"}}},
               {"benchmarks", rows}};
-  in.conformance = {{"schema", "orientcheck-conformance/1"},
+  in.conformance = {{"schema", "orientcheck-conformance/2"},
                     {"provenance", {{"command", "build/bin/orientcheck conformance"}, {"seed", 1}, {"cases", 10}}},
                     {"libraries", json::array({{{"library", "eigen"}, {"library_version", "3.4.0"}, {"precision", "float"}}})},
                     {"results", json::array({{{"library", "eigen"}, {"precision", "float"}, {"status", "pass"}},
@@ -199,7 +199,7 @@ TEST_F(ReportTables, MissingDataIsWrittenAsSuch) {
   const std::string md = read(dir_ / "a" / "study.md");
   EXPECT_NE(md.find("NaN (3 results)"), std::string::npos);           // blow_code's NaN maximum
   EXPECT_NE(md.find("no drift study"), std::string::npos);            // empty drift array
-  EXPECT_NE(md.find("No findings"), std::string::npos);               // no conformance findings
+  EXPECT_NE(md.find("No defects found"), std::string::npos);          // no conformance findings
   EXPECT_NE(md.find("no polyslerp results"), std::string::npos);      // fits without polyslerp
   EXPECT_NE(md.find("| slerp | 3.600e-7 | ✓ |"), std::string::npos);  // 4 significant digits, certified
   EXPECT_NE(md.find("[![nlerp](plots/heatmap_nlerp.png)](plots/heatmap_nlerp.svg)"), std::string::npos);

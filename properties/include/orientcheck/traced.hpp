@@ -19,8 +19,11 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <orient/axis_angle.hpp>
@@ -35,6 +38,7 @@
 #include "reference.hpp"
 #include "scalars.hpp"
 #include "show.hpp"
+#include "trace_inputs.hpp"
 
 namespace orientcheck {
 
@@ -81,6 +85,19 @@ struct TraceEntry {
   double error_eps = 0;    // error / ε of T
   ErrorKind kind = ErrorKind::agrees;
   std::string note;        // e.g. "|q| - 1 = 3.1e-02", "angles differ from orient's by 6.28"
+  /// The key of the convention the deviation is about (backend.hpp, DeclaredConvention), or "":
+  /// an angle outside [0, π], Euler angles outside orient's ranges, inverse() = conjugate, ...
+  std::string convention;
+  /// The library's answer is the right rotation in another representation (another branch or
+  /// range of the angles, a rotation vector of length > π, a lock flag with another threshold):
+  /// a representation difference, never graded as a wrong rotation.
+  bool representation = false;
+  InputClass input_class = InputClass::ordinary;
+  std::string input_reason;  // where the input is, in words ("near gimbal lock (D = 3e-06)")
+  /// The same call re-evaluated at inputs perturbed by a relative `scale` (drawn from the
+  /// generator), graded the same way: the worst-case search climbs along it. Empty for calls
+  /// that are not re-evaluable.
+  std::function<TraceEntry(std::mt19937_64&, double)> retry;
 };
 
 /// The trace of the current thread. enabled is set by the conformance replay only.
@@ -248,6 +265,14 @@ void grade_matrix(TraceEntry& e, const Mat3<T>& observed, const Mat3<R<T>>& expe
   grade<T>(e, to_double<T>(err), ErrorKind::wrong_rotation);
 }
 
+/// An error no result of T can avoid below the normal range: at most 4 spacings of the subnormal
+/// grid (denorm_min). A tiny angle returned one subnormal step off is as close as T allows; its
+/// "relative error" would otherwise read as large.
+template <class T>
+bool within_subnormal_spacing(const R<T>& err) {
+  return orient::math::abs(err) <= R<T>(R<T>(4) * R<T>(std::numeric_limits<T>::denorm_min()));
+}
+
 template <class T>
 void record(TraceEntry e) {
   Trace& t = current_trace();
@@ -266,6 +291,15 @@ std::string inputs_of(const A&... a) {
 }  // namespace trace_detail
 
 /// B with every call traced while current_trace().enabled.
+///
+/// Each traced call is recorded by emit(eval, inputs...): `eval` calls B again on the inputs and
+/// grades the result against orient's Reference-precision answer, returning the TraceEntry. The
+/// entry keeps eval and the inputs (TraceEntry::retry), so the conformance command's worst-case
+/// search can re-evaluate the same call at perturbed inputs (trace_inputs.hpp).
+// Each member's evaluation lambda takes the member's own parameters under the same names (it is
+// the same call, re-evaluable at other inputs): the shadowing is deliberate.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
 template <class B>
 struct Traced {
   using scalar = typename B::scalar;
@@ -278,250 +312,231 @@ struct Traced {
   {
     return B::library_functions();
   }
+  static std::vector<DeclaredConvention> declared_conventions()
+    requires HasDeclaredConventions<B>
+  {
+    return B::declared_conventions();
+  }
 
   static Quat<T> multiply(const Quat<T>& a, const Quat<T>& b)
     requires HasMultiply<B>
   {
-    const Quat<T> r = B::multiply(a, b);
-    if (on()) quaternion("multiply", r, trace_detail::lift(a) * trace_detail::lift(b), a, b);
-    return r;
+    if (on())
+      emit([](const Quat<T>& a, const Quat<T>& b) {
+        return quaternion("multiply", B::multiply(a, b), trace_detail::lift(a) * trace_detail::lift(b), a, b);
+      }, a, b);
+    return B::multiply(a, b);
   }
   static Quat<T> conjugate(const Quat<T>& q)
     requires HasConjugate<B>
   {
-    const Quat<T> r = B::conjugate(q);
-    if (on()) quaternion("conjugate", r, orient::conjugate(trace_detail::lift(q)), q);
-    return r;
+    if (on())
+      emit([](const Quat<T>& q) {
+        return quaternion("conjugate", B::conjugate(q), orient::conjugate(trace_detail::lift(q)), q);
+      }, q);
+    return B::conjugate(q);
   }
   static Quat<T> inverse(const Quat<T>& q)
     requires HasInverse<B>
   {
-    const Quat<T> r = B::inverse(q);
-    if (on()) quaternion("inverse", r, orient::inverse(trace_detail::lift(q)), q);
-    return r;
+    if (on())
+      emit([](const Quat<T>& q) {
+        const Quat<T> r = B::inverse(q);
+        TraceEntry e = quaternion("inverse", r, orient::inverse(trace_detail::lift(q)), q);
+        // inverse() returning the conjugate is right for unit q only: a convention (backend.hpp).
+        if (e.kind != ErrorKind::agrees && trace_detail::finite(r)) {
+          const Quat<RT> conj = orient::conjugate(trace_detail::lift(q));
+          const RT n = orient::norm(conj);
+          if (n > 0 && orient::norm(Quat<RT>(trace_detail::lift(r) - conj)) <= RT(RT(8) * RT(std::numeric_limits<T>::epsilon()) * n)) {
+            e.convention = "inverse.unit_only";
+            e.note += std::string(e.note.empty() ? "" : "; ") + "the result is the conjugate (the inverse of a unit quaternion only)";
+          }
+        }
+        return e;
+      }, q);
+    return B::inverse(q);
   }
   static Quat<T> normalize(const Quat<T>& q)
     requires HasNormalize<B>
   {
-    const Quat<T> r = B::normalize(q);
-    if (on()) quaternion("normalize", r, orient::normalized(trace_detail::lift(q)), q);
-    return r;
+    if (on())
+      emit([](const Quat<T>& q) {
+        return quaternion("normalize", B::normalize(q), orient::normalized(trace_detail::lift(q)), q);
+      }, q);
+    return B::normalize(q);
   }
   // The reference of a vector rotation is the seed's q p q⁻¹ (exact for any nonzero q).
   static Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& p)
     requires HasRotate<B>
   {
-    const Vec3<T> r = B::rotate(q, p);
     if (on())
-      vector("rotate", r, orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)),
-             orient::norm(trace_detail::lift(p)), q, p);
-    return r;
+      emit([](const Quat<T>& q, const Vec3<T>& p) {
+        return vector("rotate", B::rotate(q, p), orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)),
+                      orient::norm(trace_detail::lift(p)), q, p);
+      }, q, p);
+    return B::rotate(q, p);
   }
   static Vec3<T> rotate_sandwich(const Quat<T>& q, const Vec3<T>& p)
     requires HasRotateSandwich<B>
   {
-    const Vec3<T> r = B::rotate_sandwich(q, p);
     if (on())
-      vector("rotate_sandwich", r, orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)),
-             orient::norm(trace_detail::lift(p)), q, p);
-    return r;
+      emit([](const Quat<T>& q, const Vec3<T>& p) {
+        return vector("rotate_sandwich", B::rotate_sandwich(q, p),
+                      orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)), orient::norm(trace_detail::lift(p)),
+                      q, p);
+      }, q, p);
+    return B::rotate_sandwich(q, p);
   }
   // The matrix of the rotation q stands for (q normalized in Reference precision).
   static Mat3<T> to_matrix(const Quat<T>& q)
     requires HasToMatrix<B>
   {
-    const Mat3<T> r = B::to_matrix(q);
-    if (on()) matrix("to_matrix", r, orient::matrix_from_quat(orient::normalized(trace_detail::lift(q))), q);
-    return r;
+    if (on())
+      emit([](const Quat<T>& q) {
+        return matrix("to_matrix", B::to_matrix(q), orient::matrix_from_quat(orient::normalized(trace_detail::lift(q))), q);
+      }, q);
+    return B::to_matrix(q);
   }
   // The quaternion of the rotation nearest to m (m is a rounded rotation matrix, not exactly
   // orthogonal; for an exactly orthogonal m this is m's own quaternion).
   static Quat<T> from_matrix(const Mat3<T>& m)
     requires HasFromMatrix<B>
   {
-    const Quat<T> r = B::from_matrix(m);
-    if (on()) rotation("from_matrix", r, orient::nearest_rotation_quat(trace_detail::lift(m)), true, m);
-    return r;
+    if (on())
+      emit([](const Mat3<T>& m) {
+        return rotation("from_matrix", B::from_matrix(m), orient::nearest_rotation_quat(trace_detail::lift(m)), true, m);
+      }, m);
+    return B::from_matrix(m);
   }
   static Mat3<T> matrix_multiply(const Mat3<T>& a, const Mat3<T>& b)
     requires HasMatrixMultiply<B>
   {
-    const Mat3<T> r = B::matrix_multiply(a, b);
-    if (on()) matrix("matrix_multiply", r, trace_detail::lift(a) * trace_detail::lift(b), a, b);
-    return r;
+    if (on())
+      emit([](const Mat3<T>& a, const Mat3<T>& b) {
+        return matrix("matrix_multiply", B::matrix_multiply(a, b), trace_detail::lift(a) * trace_detail::lift(b), a, b);
+      }, a, b);
+    return B::matrix_multiply(a, b);
   }
   static Vec3<T> matrix_apply(const Mat3<T>& a, const Vec3<T>& v)
     requires HasMatrixApply<B>
   {
-    const Vec3<T> r = B::matrix_apply(a, v);
     if (on())
-      vector("matrix_apply", r, trace_detail::lift(a) * trace_detail::lift(v), orient::norm(trace_detail::lift(v)), a,
-             v);
-    return r;
+      emit([](const Mat3<T>& a, const Vec3<T>& v) {
+        return vector("matrix_apply", B::matrix_apply(a, v), trace_detail::lift(a) * trace_detail::lift(v),
+                      orient::norm(trace_detail::lift(v)), a, v);
+      }, a, v);
+    return B::matrix_apply(a, v);
   }
   static Quat<T> from_axis_angle(const Vec3<T>& axis, const T& angle)
     requires HasFromAxisAngle<B>
   {
-    const Quat<T> r = B::from_axis_angle(axis, angle);
-    if (on()) {
-      rotation("from_axis_angle", r,
-               orient::quat_from_axis_angle(orient::normalized(trace_detail::lift(axis)), trace_detail::lift(angle)), true,
-               axis, angle);
-      relative_to_angle(orient::math::abs(trace_detail::lift(angle)));
-    }
-    return r;
+    if (on())
+      emit([](const Vec3<T>& axis, const T& angle) {
+        TraceEntry e = rotation("from_axis_angle", B::from_axis_angle(axis, angle),
+                                orient::quat_from_axis_angle(orient::normalized(trace_detail::lift(axis)), trace_detail::lift(angle)),
+                                true, axis, angle);
+        relative_to_angle(e, orient::math::abs(trace_detail::lift(angle)));
+        return e;
+      }, axis, angle);
+    return B::from_axis_angle(axis, angle);
   }
   static AxisAngle<T> to_axis_angle(const Quat<T>& q)
     requires HasToAxisAngle<B>
   {
-    const AxisAngle<T> r = B::to_axis_angle(q);
-    if (on()) {
-      const auto want = orient::axis_angle_from_quat(trace_detail::lift(q));
-      TraceEntry e = entry("to_axis_angle", trace_detail::inputs_of<T>(q), trace_detail::exact_of(r),
-                           "axis " + exact(trace_detail::round<T>(want.axis)) + ", angle " + exact(trace_detail::round<T>(want.angle)));
-      const bool ok = trace_detail::finite(r.axis) && trace_detail::finite(r.angle);
-      // The rotation (axis, angle) stands for, against q's; a non-unit axis is garbage.
-      if (!ok) {
-        e.measure = "rotation angle (rad)";
-        trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
-      } else {
-        const Vec3<RT> axis = trace_detail::lift(r.axis);
-        const RT axis_norm = orient::norm(axis);
-        const Quat<RT> got = orient::quat_from_axis_angle(axis_norm > 0 ? Vec3<RT>(axis / axis_norm) : axis,
-                                                          trace_detail::lift(r.angle));
-        e.measure = "rotation angle (rad)";
-        trace_detail::grade<T>(e, trace_detail::to_double<T>(orient::angle_between(got, orient::normalized(trace_detail::lift(q)))),
-                               ErrorKind::wrong_rotation);
-        const double off = std::fabs(trace_detail::to_double<T>(RT(axis_norm - 1)));
-        const ErrorKind k = trace_detail::kind_of<T>(off, ErrorKind::garbage);
-        if (k != ErrorKind::agrees)
-          trace_detail::escalate<T>(e, k, "| |axis| - 1 |", off, "|axis| - 1 = " + exact(static_cast<T>(axis_norm - 1)));
-        // The angle itself, relative to orient's (the rotation angle above is absolute, blind to
-        // a tiny angle returned as 0) — unless the library's answer is the other branch of the
-        // same rotation, (−axis, 2π − angle), which the range check below reports.
-        const RT got_angle = trace_detail::lift(r.angle);
-        const RT pi = orient::pi<RT>();
-        if (want.angle > 0 && got_angle >= 0 && got_angle <= pi) {
-          const double rel = trace_detail::to_double<T>(RT(orient::math::abs(RT(got_angle - want.angle)) / want.angle));
-          const ErrorKind ka = trace_detail::kind_of<T>(rel, ErrorKind::lost_precision);
-          if (ka != ErrorKind::agrees)
-            trace_detail::escalate<T>(e, ka, "relative angle error", rel,
-                                      "angle " + exact(r.angle) + " vs " + exact(trace_detail::round<T>(want.angle)));
-        }
-        // orient's (and the catalogue's) range for the angle is [0, π] with π the nearest T.
-        if (got_angle < 0 || r.angle > trace_detail::round<T>(pi))
-          trace_detail::escalate<T>(e, ErrorKind::wrong_branch, "angle outside [0, pi]", 0,
-                                    "angle " + exact(r.angle) + " outside [0, pi]");
-      }
-      trace_detail::record<T>(std::move(e));
-    }
-    return r;
+    if (on()) emit([](const Quat<T>& q) { return axis_angle_entry(q); }, q);
+    return B::to_axis_angle(q);
   }
   static Quat<T> from_rotation_vector(const Vec3<T>& v)
     requires HasFromRotationVector<B>
   {
-    const Quat<T> r = B::from_rotation_vector(v);
-    if (on()) {
-      rotation("from_rotation_vector", r, orient::quat_from_rotation_vector(trace_detail::lift(v)), true, v);
-      relative_to_angle(orient::norm(trace_detail::lift(v)));
-    }
-    return r;
+    if (on())
+      emit([](const Vec3<T>& v) {
+        TraceEntry e = rotation("from_rotation_vector", B::from_rotation_vector(v),
+                                orient::quat_from_rotation_vector(trace_detail::lift(v)), true, v);
+        relative_to_angle(e, orient::norm(trace_detail::lift(v)));
+        return e;
+      }, v);
+    return B::from_rotation_vector(v);
   }
   // The rotation vector of the rotation q stands for: compared as vectors, relative to |r| (its
   // length is the angle, and a tiny rotation's vector is as well conditioned as a big one's;
-  // for the identity, absolute).
+  // for the identity, absolute). A vector that differs but is the same rotation (length > π, or
+  // the other end of a half turn) is a representation difference.
   static Vec3<T> to_rotation_vector(const Quat<T>& q)
     requires HasToRotationVector<B>
   {
-    const Vec3<T> r = B::to_rotation_vector(q);
     if (on())
-      vector("to_rotation_vector", r, orient::rotation_vector_from_quat(orient::normalized(trace_detail::lift(q))), RT(0),
-             q);
-    return r;
+      emit([](const Quat<T>& q) {
+        const Vec3<T> r = B::to_rotation_vector(q);
+        const Quat<RT> lq = orient::normalized(trace_detail::lift(q));
+        TraceEntry e = vector("to_rotation_vector", r, orient::rotation_vector_from_quat(lq), RT(0), q);
+        if (e.kind > ErrorKind::lost_precision && e.kind != ErrorKind::not_finite && trace_detail::finite(r)) {
+          const RT same = orient::angle_between(orient::quat_from_rotation_vector(trace_detail::lift(r)), lq);
+          if (trace_detail::to_double<T>(same) <= wrong_threshold) {
+            e.note += std::string(e.note.empty() ? "" : "; ") + "the same rotation (" + std::to_string(trace_detail::to_double<T>(same)) +
+                      " rad apart) as another rotation vector (length " + std::to_string(trace_detail::to_double<T>(orient::norm(trace_detail::lift(r)))) + ")";
+            e.convention = "rotation_vector.range";
+            e.representation = true;
+            e.kind = ErrorKind::wrong_branch;
+          }
+        }
+        return e;
+      }, q);
+    return B::to_rotation_vector(q);
   }
   static Quat<T> rotation_between(const Vec3<T>& a, const Vec3<T>& b)
     requires HasRotationBetween<B>
   {
-    const Quat<T> r = B::rotation_between(a, b);
-    if (on()) {
-      // For antiparallel a, b every half turn about an axis ⊥ a is right: grade by where a goes.
-      const Vec3<RT> la = trace_detail::lift(a), lb = trace_detail::lift(b);
-      const Quat<RT> want = orient::rotation_between(la, lb);
-      TraceEntry e = entry("rotation_between", trace_detail::inputs_of<T>(a, b), exact(r), exact(trace_detail::round<T>(want)));
-      if (!trace_detail::finite(r)) {
-        e.measure = "angle between rotated a and b (rad)";
-        trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
-      } else {
-        const Quat<RT> got = trace_detail::lift(r);
-        const RT n = orient::norm(got);
-        e.measure = "angle between rotated a and b (rad)";
-        if (n == 0) {
-          e.note = "zero quaternion";
-          trace_detail::grade<T>(e, 1, ErrorKind::garbage);
-          e.kind = ErrorKind::garbage;
-        } else {
-          const Vec3<RT> moved = orient::rotate_sandwich(got, orient::normalized(la));
-          const Vec3<RT> target = orient::normalized(lb);
-          // atan2(|u × v|, u · v): the angle between the image of a and b, accurate near 0.
-          const RT err = orient::math::atan2(orient::norm(orient::cross(moved, target)), orient::dot(moved, target));
-          trace_detail::grade<T>(e, trace_detail::to_double<T>(err), ErrorKind::wrong_rotation);
-          const double off = std::fabs(trace_detail::to_double<T>(RT(n - 1)));
-          const ErrorKind k = trace_detail::kind_of<T>(off, ErrorKind::garbage);
-          if (k != ErrorKind::agrees) trace_detail::escalate<T>(e, k, "| |q| - 1 |", off, "|q| - 1 = " + exact(static_cast<T>(n - 1)));
-          // Minimality: the rotation's angle is the angle between a and b (any other rotation
-          // taking a to b turns further).
-          const RT between = orient::math::atan2(orient::norm(orient::cross(orient::normalized(la), target)),
-                                                 orient::dot(orient::normalized(la), target));
-          const double excess =
-              std::fabs(trace_detail::to_double<T>(RT(orient::rotation_angle(orient::normalized(got)) - between)));
-          const ErrorKind km = trace_detail::kind_of<T>(excess, ErrorKind::wrong_rotation);
-          if (km != ErrorKind::agrees)
-            trace_detail::escalate<T>(e, km, "|rotation angle - angle(a, b)| (rad)", excess,
-                                      "not the minimal rotation: turns " + std::to_string(excess) + " rad too far");
-        }
-      }
-      trace_detail::record<T>(std::move(e));
-    }
-    return r;
+    if (on()) emit([](const Vec3<T>& a, const Vec3<T>& b) { return rotation_between_entry(a, b); }, a, b);
+    return B::rotation_between(a, b);
   }
   static Mat3<T> nearest_rotation(const Mat3<T>& m)
     requires HasNearestRotation<B>
   {
-    const Mat3<T> r = B::nearest_rotation(m);
-    if (on()) matrix("nearest_rotation", r, orient::nearest_rotation(trace_detail::lift(m)), m);
-    return r;
+    if (on())
+      emit([](const Mat3<T>& m) {
+        return matrix("nearest_rotation", B::nearest_rotation(m), orient::nearest_rotation(trace_detail::lift(m)), m);
+      }, m);
+    return B::nearest_rotation(m);
   }
   static Mat3<T> orthonormalize(const Mat3<T>& m)
     requires HasOrthonormalize<B>
   {
-    const Mat3<T> r = B::orthonormalize(m);
-    if (on()) matrix("orthonormalize", r, orient::orthonormalized(trace_detail::lift(m)), m);
-    return r;
+    if (on())
+      emit([](const Mat3<T>& m) {
+        return matrix("orthonormalize", B::orthonormalize(m), orient::orthonormalized(trace_detail::lift(m)), m);
+      }, m);
+    return B::orthonormalize(m);
   }
   static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p)
     requires HasTransforms<B>
   {
-    const Vec3<T> r = B::transform_apply(a, p);
-    if (on()) {
-      const Transform<RT> la = trace_detail::lift(a);
-      vector("transform_apply", r, orient::apply(la, trace_detail::lift(p)),
-             RT(orient::math::abs(la.scale) * orient::norm(trace_detail::lift(p)) + orient::norm(la.translation)), a, p);
-    }
-    return r;
+    if (on())
+      emit([](const Transform<T>& a, const Vec3<T>& p) {
+        const Transform<RT> la = trace_detail::lift(a);
+        return vector("transform_apply", B::transform_apply(a, p), orient::apply(la, trace_detail::lift(p)),
+                      RT(orient::math::abs(la.scale) * orient::norm(trace_detail::lift(p)) + orient::norm(la.translation)), a, p);
+      }, a, p);
+    return B::transform_apply(a, p);
   }
   static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b)
     requires HasTransforms<B>
   {
-    const Transform<T> r = B::transform_compose(a, b);
-    if (on()) transform("transform_compose", r, orient::compose(trace_detail::lift(a), trace_detail::lift(b)), a, b);
-    return r;
+    if (on())
+      emit([](const Transform<T>& a, const Transform<T>& b) {
+        return transform("transform_compose", B::transform_compose(a, b),
+                         orient::compose(trace_detail::lift(a), trace_detail::lift(b)), a, b);
+      }, a, b);
+    return B::transform_compose(a, b);
   }
   static Transform<T> transform_inverse(const Transform<T>& a)
     requires HasTransforms<B>
   {
-    const Transform<T> r = B::transform_inverse(a);
-    if (on()) transform("transform_inverse", r, orient::inverse(trace_detail::lift(a)), a);
-    return r;
+    if (on())
+      emit([](const Transform<T>& a) {
+        return transform("transform_inverse", B::transform_inverse(a), orient::inverse(trace_detail::lift(a)), a);
+      }, a);
+    return B::transform_inverse(a);
   }
 
   // Matrix interpolation: the reference is orient's interpolate_matrices (axis–angle) of the
@@ -529,22 +544,26 @@ struct Traced {
   static Mat3<T> interpolate_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t)
     requires HasMatrixInterpolation<B>
   {
-    const Mat3<T> r = B::interpolate_matrices(a, b, t);
     if (on())
-      matrix("interpolate_matrices", r,
-             orient::interpolate_matrices(orient::nearest_rotation(trace_detail::lift(a)),
-                                          orient::nearest_rotation(trace_detail::lift(b)), trace_detail::lift(t)),
-             a, b, t);
-    return r;
+      emit([](const Mat3<T>& a, const Mat3<T>& b, const T& t) {
+        if (!(t >= T(0) && t <= T(1))) return outside_domain("interpolate_matrices");
+        return matrix("interpolate_matrices", B::interpolate_matrices(a, b, t),
+                      orient::interpolate_matrices(orient::nearest_rotation(trace_detail::lift(a)),
+                                                   orient::nearest_rotation(trace_detail::lift(b)), trace_detail::lift(t)),
+                      a, b, t);
+      }, a, b, t);
+    return B::interpolate_matrices(a, b, t);
   }
   static Mat3<T> lerp_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t)
     requires HasMatrixLerp<B>
   {
-    const Mat3<T> r = B::lerp_matrices(a, b, t);
     if (on())
-      matrix("lerp_matrices", r, orient::lerp_matrices(trace_detail::lift(a), trace_detail::lift(b), trace_detail::lift(t)),
-             a, b, t);
-    return r;
+      emit([](const Mat3<T>& a, const Mat3<T>& b, const T& t) {
+        if (!(t >= T(0) && t <= T(1))) return outside_domain("lerp_matrices");
+        return matrix("lerp_matrices", B::lerp_matrices(a, b, t),
+                      orient::lerp_matrices(trace_detail::lift(a), trace_detail::lift(b), trace_detail::lift(t)), a, b, t);
+      }, a, b, t);
+    return B::lerp_matrices(a, b, t);
   }
   // Keyframe alignment changes signs only: forwarded untraced (its laws compare signs exactly).
   static std::size_t align_keyframe_signs(std::vector<Quat<T>>& keys)
@@ -560,56 +579,67 @@ struct Traced {
     for (EulerConvention<T>& c : cs) {
       const EulerSequence s = c.sequence;
       const std::string label = "[" + std::string(orient::name(s)) + "]";
+      const std::string fns = c.functions;
       if (c.to_quat) {
         auto f = c.to_quat;
-        const std::string fns = c.functions;
         c.to_quat = [f, s, label, fns](const EulerAngles<T>& a) {
-          const Quat<T> r = f(a);
-          if (on()) {
-            const std::size_t before = current_trace().entries.size();
-            rotation("euler.to_quat" + label, r, orient::quat_from_euler(s, trace_detail::lift(a)), true, a);
-            if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
-          }
-          return r;
+          if (on())
+            emit([f, s, label, fns](const EulerAngles<T>& a) {
+              TraceEntry e = rotation("euler.to_quat" + label, f(a), orient::quat_from_euler(s, trace_detail::lift(a)), true, a);
+              e.functions = fns;
+              const T dl = orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(a[1]) : orient::math::sin(a[1]));
+              lock_reason(e, trace_detail::to_double<T>(trace_detail::lift(dl)));
+              return e;
+            }, a);
+          return f(a);
         };
       }
       if (c.gimbal_lock) {
         // The flag against the exact distance from lock D of the input (the middle angle of
-        // orient's Reference-precision decomposition): required when D <= 2 eps of T, wrong when
-        // D >= 16 eps, free between (the grey zone of euler.gimbal_flag).
+        // orient's Reference-precision decomposition): orient sets it when D <= 2 eps of T and
+        // clears it when D >= 16 eps (the grey zone of euler.gimbal_flag between). Another
+        // library's threshold is its own convention ("euler.lock"), unless the flag is set a
+        // visible distance (1e-3) from lock, or clear at D = 0 exactly, which no threshold explains.
         auto f = c.gimbal_lock;
-        const std::string fns = c.functions;
         c.gimbal_lock = [f, s, label, fns](const Quat<T>& q) {
-          const bool flag = f(q);
-          if (on()) {
-            const auto want = orient::euler_from_quat(s, orient::normalized(trace_detail::lift(q)));
-            const RT d = orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(want.angles[1])
-                                                                    : orient::math::sin(want.angles[1]));
-            const double d_eps = trace_detail::to_double<T>(d) / static_cast<double>(std::numeric_limits<T>::epsilon());
-            TraceEntry e = entry("euler.gimbal_lock" + label, trace_detail::inputs_of<T>(q), flag ? "locked" : "not locked",
-                                 d_eps <= 2 ? "locked" : (d_eps >= 16 ? "not locked" : "either (grey zone)"));
-            e.functions = fns;
-            e.measure = "distance from lock D of the input, in eps";
-            e.error = trace_detail::to_double<T>(d);
-            e.error_eps = d_eps;
-            e.kind = ((d_eps <= 2 && !flag) || (d_eps >= 16 && flag)) ? ErrorKind::wrong_branch : ErrorKind::agrees;
-            trace_detail::record<T>(std::move(e));
-          }
-          return flag;
+          if (on())
+            emit([f, s, label, fns](const Quat<T>& q) {
+              const bool flag = f(q);
+              const auto want = orient::euler_from_quat(s, orient::normalized(trace_detail::lift(q)));
+              const RT dd = orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(want.angles[1])
+                                                                       : orient::math::sin(want.angles[1]));
+              const double dv = trace_detail::to_double<T>(dd);
+              const double d_eps = dv / static_cast<double>(std::numeric_limits<T>::epsilon());
+              TraceEntry e = entry("euler.gimbal_lock" + label, trace_detail::inputs_of<T>(q), flag ? "locked" : "not locked",
+                                   d_eps <= 2 ? "locked" : (d_eps >= 16 ? "not locked" : "either (grey zone)"));
+              e.functions = fns;
+              e.measure = "distance from lock D of the input, in eps";
+              e.error = dv;
+              e.error_eps = d_eps;
+              const bool off = (d_eps <= 2 && !flag) || (d_eps >= 16 && flag);
+              e.kind = off ? ErrorKind::wrong_branch : ErrorKind::agrees;
+              if (off && !((flag && dv >= wrong_threshold) || (!flag && dv == 0))) {
+                e.convention = "euler.lock";
+                e.representation = true;
+                e.note = "the library's lock threshold differs from orient's (2 eps / 16 eps)";
+              }
+              lock_reason(e, dv);
+              return e;
+            }, q);
+          return f(q);
         };
       }
       if (c.from_quat) {
         auto f = c.from_quat;
         const bool canonical = c.canonical_ranges;
-        const std::string fns = c.functions;
         c.from_quat = [f, s, label, canonical, fns](const Quat<T>& q) {
-          const EulerAngles<T> r = f(q);
-          if (on()) {
-            const std::size_t before = current_trace().entries.size();
-            euler_angles("euler.from_quat" + label, r, s, q, canonical);
-            if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
-          }
-          return r;
+          if (on())
+            emit([f, s, label, canonical, fns](const Quat<T>& q) {
+              TraceEntry e = euler_angles("euler.from_quat" + label, f(q), s, q, canonical);
+              e.functions = fns;
+              return e;
+            }, q);
+          return f(q);
         };
       }
     }
@@ -627,28 +657,30 @@ struct Traced {
       const std::string label = "interpolate[" + m.name + "]";
       const std::string fns = m.functions;
       m.fn = [f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
-        const Quat<T> r = f(p, q, t);
-        if (on()) {
-          const std::size_t before = current_trace().entries.size();
-          const Quat<RT> lp = trace_detail::lift(p), lq = trace_detail::lift(q);
-          const RT lt = trace_detail::lift(t);
-          if (tr.exact_slerp) {
-            // Exact slerp of the rotations p and q stand for, along the path the method promises.
-            const Quat<RT> want = orient::slerp(orient::normalized(lp), orient::normalized(lq), lt,
-                                                tr.shortest_path ? orient::Path::shortest : orient::Path::as_given);
-            rotation(label, r, want, tr.normalizes, p, q, t);
-          } else if (exact_fn) {
-            // The method's own formula in Reference precision: its rounding error alone.
-            rotation(label, r, exact_fn(lp, lq, lt), false, p, q, t);
-          } else {
-            TraceEntry e = entry(label, trace_detail::inputs_of<T>(p, q, t), exact(r), "");
-            e.measure = "none (orient has no twin of this method)";
-            e.note = "not checked against a reference";
-            trace_detail::record<T>(std::move(e));
-          }
-          if (current_trace().entries.size() > before) current_trace().entries.back().functions = fns;
-        }
-        return r;
+        if (on())
+          emit([f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
+            if (!(t >= T(0) && t <= T(1))) return outside_domain(label);
+            const Quat<T> r = f(p, q, t);
+            const Quat<RT> lp = trace_detail::lift(p), lq = trace_detail::lift(q);
+            const RT lt = trace_detail::lift(t);
+            TraceEntry e;
+            if (tr.exact_slerp) {
+              // Exact slerp of the rotations p and q stand for, along the path the method promises.
+              const Quat<RT> want = orient::slerp(orient::normalized(lp), orient::normalized(lq), lt,
+                                                  tr.shortest_path ? orient::Path::shortest : orient::Path::as_given);
+              e = rotation(label, r, want, tr.normalizes, p, q, t);
+            } else if (exact_fn) {
+              // The method's own formula in Reference precision: its rounding error alone.
+              e = rotation(label, r, exact_fn(lp, lq, lt), false, p, q, t);
+            } else {
+              e = entry(label, trace_detail::inputs_of<T>(p, q, t), exact(r), "");
+              e.measure = "none (orient has no twin of this method)";
+              e.note = "not checked against a reference";
+            }
+            e.functions = fns;
+            return e;
+          }, p, q, t);
+        return f(p, q, t);
       };
     }
     return ms;
@@ -657,14 +689,50 @@ struct Traced {
  private:
   static bool on() { return current_trace().enabled; }
 
+  /// Record eval(in...) with the inputs' class and a retry closure that re-evaluates it at
+  /// perturbed inputs (itself with the same retry, so the search can keep climbing).
+  template <class Eval, class... A>
+  static TraceEntry make_entry(const Eval& eval, const A&... in) {
+    TraceEntry e = eval(in...);
+    const InputClassNote cls = classify_inputs(in...);
+    if (cls.cls > e.input_class) e.input_class = cls.cls;
+    for (const std::string& r : cls.reasons)
+      if (e.input_reason.find(r) == std::string::npos) e.input_reason += (e.input_reason.empty() ? "" : "; ") + r;
+    e.retry = [eval, in...](std::mt19937_64& g, double scale) {
+      return make_entry(eval, input_detail::perturb(g, scale, in)...);
+    };
+    return e;
+  }
+  template <class Eval, class... A>
+  static void emit(const Eval& eval, const A&... in) {
+    trace_detail::record<T>(make_entry(eval, in...));
+  }
+
+  /// A perturbed input outside the function's domain (an interpolation parameter outside
+  /// [0, 1]): never better than what the search had.
+  static TraceEntry outside_domain(const std::string& cap) {
+    TraceEntry e;
+    e.capability = cap;
+    e.measure = "outside the domain";
+    e.kind = ErrorKind::agrees;
+    return e;
+  }
+
+  /// Near gimbal lock: the lock distance D of the call's angles or rotation, as an input class.
+  static void lock_reason(TraceEntry& e, double d) {
+    if (!(d < input_detail::near)) return;
+    if (e.input_class < InputClass::near_singular) e.input_class = InputClass::near_singular;
+    e.input_reason += (e.input_reason.empty() ? "" : "; ") + std::string("within 1e-3 of gimbal lock (D = ") +
+                      input_detail::sci(d) + ")";
+  }
+
   /// A rotation by a small angle is as well conditioned, relative to its angle, as a big one:
-  /// grade the last entry also by its error relative to the angle (a tiny rotation returned as
-  /// the identity is 100 % wrong in that measure, and nearly 0 rad wrong in absolute terms).
-  static void relative_to_angle(const RT& angle) {
-    Trace& t = current_trace();
-    if (t.entries.empty() || !(angle > 0) || !(angle < 1)) return;
-    TraceEntry& e = t.entries.back();
+  /// grade the entry also by its error relative to the angle (a tiny rotation returned as the
+  /// identity is 100 % wrong in that measure, and nearly 0 rad wrong in absolute terms).
+  static void relative_to_angle(TraceEntry& e, const RT& angle) {
+    if (!(angle > 0) || !(angle < 1)) return;
     if (!(e.error == e.error) || e.measure != "rotation angle (rad)") return;
+    if (trace_detail::within_subnormal_spacing<T>(RT(e.error))) return;
     const double rel = e.error / trace_detail::to_double<T>(angle);
     const ErrorKind k = trace_detail::kind_of<T>(rel, ErrorKind::lost_precision);
     if (k != ErrorKind::agrees)
@@ -681,32 +749,32 @@ struct Traced {
     return e;
   }
   template <class... A>
-  static void quaternion(const std::string& cap, const Quat<T>& r, const Quat<RT>& want, const A&... in) {
+  static TraceEntry quaternion(const std::string& cap, const Quat<T>& r, const Quat<RT>& want, const A&... in) {
     TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
     trace_detail::grade_quaternion<T>(e, r, want);
-    trace_detail::record<T>(std::move(e));
+    return e;
   }
   template <class... A>
-  static void rotation(const std::string& cap, const Quat<T>& r, const Quat<RT>& want, bool promises_unit,
-                       const A&... in) {
+  static TraceEntry rotation(const std::string& cap, const Quat<T>& r, const Quat<RT>& want, bool promises_unit,
+                             const A&... in) {
     TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
     trace_detail::grade_rotation<T>(e, r, want, promises_unit);
-    trace_detail::record<T>(std::move(e));
+    return e;
   }
   template <class... A>
-  static void vector(const std::string& cap, const Vec3<T>& r, const Vec3<RT>& want, const RT& floor, const A&... in) {
+  static TraceEntry vector(const std::string& cap, const Vec3<T>& r, const Vec3<RT>& want, const RT& floor, const A&... in) {
     TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
     trace_detail::grade_vector<T>(e, r, want, floor);
-    trace_detail::record<T>(std::move(e));
+    return e;
   }
   template <class... A>
-  static void matrix(const std::string& cap, const Mat3<T>& r, const Mat3<RT>& want, const A&... in) {
+  static TraceEntry matrix(const std::string& cap, const Mat3<T>& r, const Mat3<RT>& want, const A&... in) {
     TraceEntry e = entry(cap, trace_detail::inputs_of<T>(in...), exact(r), exact(trace_detail::round<T>(want)));
     trace_detail::grade_matrix<T>(e, r, want);
-    trace_detail::record<T>(std::move(e));
+    return e;
   }
   template <class... A>
-  static void transform(const std::string& cap, const Transform<T>& r, const Transform<RT>& want, const A&... in) {
+  static TraceEntry transform(const std::string& cap, const Transform<T>& r, const Transform<RT>& want, const A&... in) {
     Transform<T> shown;
     shown.rotation = trace_detail::round<T>(want.rotation);
     shown.translation = trace_detail::round<T>(want.translation);
@@ -731,19 +799,21 @@ struct Traced {
     e.error_eps = worst->error_eps;
     e.kind = worst->kind;
     e.note = worst->note;
-    trace_detail::record<T>(std::move(e));
+    return e;
   }
   // Euler angles are graded on the rotation they stand for (in orient's meaning of the
   // sequence) against q; angles that give the right rotation but differ from orient's
   // canonical decomposition are a different branch, which matters only when the library claims
   // orient's ranges.
-  static void euler_angles(const std::string& cap, const EulerAngles<T>& r, const EulerSequence& s, const Quat<T>& q,
+  static TraceEntry euler_angles(const std::string& cap, const EulerAngles<T>& r, const EulerSequence& s, const Quat<T>& q,
                            bool canonical) {
     const Quat<RT> lq = orient::normalized(trace_detail::lift(q));
     const orient::EulerDecomposition<RT> want = orient::euler_from_quat(s, lq);
     const EulerAngles<T> shown{{trace_detail::round<T>(want.angles[0]), trace_detail::round<T>(want.angles[1]),
                                 trace_detail::round<T>(want.angles[2])}};
     TraceEntry e = entry(cap, trace_detail::inputs_of<T>(q), trace_detail::exact_of(r), trace_detail::exact_of(shown));
+    lock_reason(e, trace_detail::to_double<T>(orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(want.angles[1])
+                                                                                         : orient::math::sin(want.angles[1]))));
     e.measure = "rotation angle of the angles' rotation vs q (rad)";
     if (!(trace_detail::finite(r[0]) && trace_detail::finite(r[1]) && trace_detail::finite(r[2]))) {
       trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
@@ -771,10 +841,110 @@ struct Traced {
         if (!outer_ok || !middle_ok)
           trace_detail::escalate<T>(e, ErrorKind::wrong_branch, "angles outside the claimed ranges", 0,
                                     "angles outside orient's canonical ranges, which the library claims");
+        if (e.kind == ErrorKind::wrong_branch) {
+          e.representation = true;  // the angles give the right rotation; only their range differs
+          e.convention = "euler.ranges[" + std::string(orient::name(s)) + "]";
+        }
       }
     }
-    trace_detail::record<T>(std::move(e));
+    return e;
+  }
+  static TraceEntry axis_angle_entry(const Quat<T>& q) {
+    const AxisAngle<T> r = B::to_axis_angle(q);
+    const auto want = orient::axis_angle_from_quat(trace_detail::lift(q));
+    TraceEntry e = entry("to_axis_angle", trace_detail::inputs_of<T>(q), trace_detail::exact_of(r),
+                         "axis " + exact(trace_detail::round<T>(want.axis)) + ", angle " + exact(trace_detail::round<T>(want.angle)));
+    const bool ok = trace_detail::finite(r.axis) && trace_detail::finite(r.angle);
+    // The rotation (axis, angle) stands for, against q's; a non-unit axis is garbage.
+    if (!ok) {
+      e.measure = "rotation angle (rad)";
+      trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+    } else {
+      const Vec3<RT> axis = trace_detail::lift(r.axis);
+      const RT axis_norm = orient::norm(axis);
+      const Quat<RT> got = orient::quat_from_axis_angle(axis_norm > 0 ? Vec3<RT>(axis / axis_norm) : axis,
+                                                        trace_detail::lift(r.angle));
+      e.measure = "rotation angle (rad)";
+      trace_detail::grade<T>(e, trace_detail::to_double<T>(orient::angle_between(got, orient::normalized(trace_detail::lift(q)))),
+                             ErrorKind::wrong_rotation);
+      const ErrorKind rotation_kind = e.kind;
+      if (axis_norm == 0 && r.angle == T(0) && rotation_kind <= ErrorKind::lost_precision) {
+        // The identity as (zero axis, angle 0): the same rotation, with no axis to speak of.
+        e.kind = ErrorKind::wrong_branch;
+        e.representation = true;
+        e.convention = "axis_angle.identity_axis";
+        e.measure = "zero axis for the identity";
+        e.note = "axis (0, 0, 0) with angle 0: the identity, but not a unit axis";
+        return e;
+      }
+      const double off = std::fabs(trace_detail::to_double<T>(RT(axis_norm - 1)));
+      const ErrorKind k = trace_detail::kind_of<T>(off, ErrorKind::garbage);
+      if (k != ErrorKind::agrees)
+        trace_detail::escalate<T>(e, k, "| |axis| - 1 |", off, "|axis| - 1 = " + exact(static_cast<T>(axis_norm - 1)));
+      // The angle itself, relative to orient's (the rotation angle above is absolute, blind to
+      // a tiny angle returned as 0) — unless the library's answer is the other branch of the
+      // same rotation, (−axis, 2π − angle), which the range check below reports.
+      const RT got_angle = trace_detail::lift(r.angle);
+      const RT pi = orient::pi<RT>();
+      if (want.angle > 0 && got_angle >= 0 && got_angle <= pi && !trace_detail::within_subnormal_spacing<T>(RT(got_angle - want.angle))) {
+        const double rel = trace_detail::to_double<T>(RT(orient::math::abs(RT(got_angle - want.angle)) / want.angle));
+        const ErrorKind ka = trace_detail::kind_of<T>(rel, ErrorKind::lost_precision);
+        if (ka != ErrorKind::agrees)
+          trace_detail::escalate<T>(e, ka, "relative angle error", rel,
+                                    "angle " + exact(r.angle) + " vs " + exact(trace_detail::round<T>(want.angle)));
+      }
+      // orient's (and the catalogue's) range for the angle is [0, π] with π the nearest T.
+      if (got_angle < 0 || r.angle > trace_detail::round<T>(pi))
+        trace_detail::escalate<T>(e, ErrorKind::wrong_branch, "angle outside [0, pi]", 0,
+                                  "angle " + exact(r.angle) + " outside [0, pi]");
+      if (e.kind == ErrorKind::wrong_branch && rotation_kind <= ErrorKind::lost_precision) {
+        e.representation = true;  // the right rotation, with the angle in another range
+        e.convention = "axis_angle.angle_range";
+      }
+    }
+    return e;
+  }
+  static TraceEntry rotation_between_entry(const Vec3<T>& a, const Vec3<T>& b) {
+    const Quat<T> r = B::rotation_between(a, b);
+    // For antiparallel a, b every half turn about an axis ⊥ a is right: grade by where a goes.
+    const Vec3<RT> la = trace_detail::lift(a), lb = trace_detail::lift(b);
+    const Quat<RT> want = orient::rotation_between(la, lb);
+    TraceEntry e = entry("rotation_between", trace_detail::inputs_of<T>(a, b), exact(r), exact(trace_detail::round<T>(want)));
+    if (!trace_detail::finite(r)) {
+      e.measure = "angle between rotated a and b (rad)";
+      trace_detail::grade<T>(e, std::numeric_limits<double>::quiet_NaN(), ErrorKind::wrong_rotation);
+    } else {
+      const Quat<RT> got = trace_detail::lift(r);
+      const RT n = orient::norm(got);
+      e.measure = "angle between rotated a and b (rad)";
+      if (n == 0) {
+        e.note = "zero quaternion";
+        trace_detail::grade<T>(e, 1, ErrorKind::garbage);
+        e.kind = ErrorKind::garbage;
+      } else {
+        const Vec3<RT> moved = orient::rotate_sandwich(got, orient::normalized(la));
+        const Vec3<RT> target = orient::normalized(lb);
+        // atan2(|u × v|, u · v): the angle between the image of a and b, accurate near 0.
+        const RT err = orient::math::atan2(orient::norm(orient::cross(moved, target)), orient::dot(moved, target));
+        trace_detail::grade<T>(e, trace_detail::to_double<T>(err), ErrorKind::wrong_rotation);
+        const double off = std::fabs(trace_detail::to_double<T>(RT(n - 1)));
+        const ErrorKind k = trace_detail::kind_of<T>(off, ErrorKind::garbage);
+        if (k != ErrorKind::agrees) trace_detail::escalate<T>(e, k, "| |q| - 1 |", off, "|q| - 1 = " + exact(static_cast<T>(n - 1)));
+        // Minimality: the rotation's angle is the angle between a and b (any other rotation
+        // taking a to b turns further).
+        const RT between = orient::math::atan2(orient::norm(orient::cross(orient::normalized(la), target)),
+                                               orient::dot(orient::normalized(la), target));
+        const double excess =
+            std::fabs(trace_detail::to_double<T>(RT(orient::rotation_angle(orient::normalized(got)) - between)));
+        const ErrorKind km = trace_detail::kind_of<T>(excess, ErrorKind::wrong_rotation);
+        if (km != ErrorKind::agrees)
+          trace_detail::escalate<T>(e, km, "|rotation angle - angle(a, b)| (rad)", excess,
+                                    "not the minimal rotation: turns " + std::to_string(excess) + " rad too far");
+      }
+    }
+    return e;
   }
 };
+#pragma GCC diagnostic pop
 
 }  // namespace orientcheck

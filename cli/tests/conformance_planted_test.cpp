@@ -1,0 +1,135 @@
+// The conformance report sorts each kind of defect into its section with the right severity:
+// a backend with one planted defect per category (planted_backend.hpp) is run through
+// `orientcheck conformance` and the JSON findings are checked.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "conformance.hpp"
+#include "orientcheck/instantiate_backend.hpp"
+#include "planted_backend.hpp"
+
+namespace {
+
+using json = nlohmann::json;
+
+class PlantedDefects : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    orientcheck::cli::ConformanceOptions o;
+    o.libraries = {"planted"};
+    o.cases = 300;
+    o.search_cases = 600;
+    const auto dir = std::filesystem::temp_directory_path() / ("planted-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    o.json_path = (dir / "conformance.json").string();
+    o.markdown_path = (dir / "conformance.md").string();
+    o.repro_dir = (dir / "repro").string();  // the planted library has no repro templates: "no standalone program"
+    o.extra_backends.push_back(orientcheck::make_backend_catalogue<orientcheck::planted::PlantedBackend<float>>());
+    ASSERT_EQ(orientcheck::cli::run_conformance(o), 0);
+    std::ifstream in(o.json_path);
+    report = json::parse(in);
+    std::ifstream md(o.markdown_path);
+    markdown.assign(std::istreambuf_iterator<char>(md), {});
+    std::filesystem::remove_all(dir);
+  }
+  /// The findings whose function mentions `function`.
+  static std::vector<json> findings(const std::string& function) {
+    std::vector<json> out;
+    for (const json& f : report["findings"])
+      if (f["function"].get<std::string>().find(function) != std::string::npos) out.push_back(f);
+    return out;
+  }
+  static json report;
+  static std::string markdown;
+};
+json PlantedDefects::report;
+std::string PlantedDefects::markdown;
+
+TEST_F(PlantedDefects, DocumentedConventionIsANoteNotAFinding) {
+  const auto fs = findings("planted::to_axis_angle");
+  ASSERT_FALSE(fs.empty()) << markdown;
+  bool note = false;
+  for (const json& f : fs) {
+    if (f["section"] == "convention note") {
+      note = true;
+      EXPECT_EQ(f["convention"]["key"], "axis_angle.angle_range");
+      EXPECT_TRUE(f["rank"].is_null());
+    } else {
+      ADD_FAILURE() << "to_axis_angle is correct up to its documented range, but: " << f.dump(1);
+    }
+  }
+  EXPECT_TRUE(note);
+}
+
+TEST_F(PlantedDefects, EachDefectiveEulerConventionIsItsOwnFinding) {
+  const auto xyz = findings("planted::euler_xyz");
+  const auto zyx = findings("planted::euler_zyx");
+  ASSERT_FALSE(xyz.empty()) << markdown;
+  ASSERT_FALSE(zyx.empty()) << "the second defective convention is masked:\n" << markdown;
+  for (const auto* fs : {&xyz, &zyx}) {
+    bool defect = false;
+    for (const json& f : *fs)
+      if (f["section"] == "defect" && f["kind"] == "wrong rotation") defect = true;
+    EXPECT_TRUE(defect) << (*fs)[0].dump(1);
+  }
+  // The lock defect is found near lock, and says so.
+  bool near_lock = false;
+  for (const json& f : zyx)
+    if (f["section"] == "defect" && f["where"].get<std::string>().find("gimbal lock") != std::string::npos) near_lock = true;
+  EXPECT_TRUE(near_lock) << zyx[0].dump(1);
+}
+
+TEST_F(PlantedDefects, ZeroQuaternionIsGarbageNotTheIdentity) {
+  const auto fs = findings("planted::rotation_between");
+  ASSERT_FALSE(fs.empty()) << "a zero quaternion result passed as the identity:\n" << markdown;
+  bool garbage = false;
+  for (const json& f : fs)
+    if (f["section"] == "defect" && f["kind"] == "garbage") garbage = true;
+  EXPECT_TRUE(garbage) << fs[0].dump(1);
+}
+
+TEST_F(PlantedDefects, SeverityComesFromTheWorstErrorNotTheShrunkInput) {
+  const auto fs = findings("planted::from_axis_angle");
+  ASSERT_FALSE(fs.empty()) << markdown;
+  bool checked = false;
+  for (const json& f : fs) {
+    if (f["section"] != "defect") continue;
+    checked = true;
+    // angle (1 + 1e-3 angle) turns up to 1e-3 pi^2 ~ 0.0099 rad too far near pi: a wrong rotation.
+    EXPECT_EQ(f["kind"], "wrong rotation") << f.dump(1);
+    EXPECT_GT(f["worst"]["error"].get<double>(), 5e-3) << f.dump(1);
+    if (!f["shrunk"].is_null()) {
+      const double shrunk = f["shrunk"]["error"].get<double>();
+      EXPECT_GT(f["worst"]["error"].get<double>(), 10 * shrunk) << f.dump(1);
+    }
+  }
+  EXPECT_TRUE(checked) << fs[0].dump(1);
+}
+
+TEST_F(PlantedDefects, ExtremeMagnitudeOnlyDefectIsApartAndNotRanked) {
+  const auto fs = findings("planted::inverse");
+  ASSERT_FALSE(fs.empty()) << markdown;
+  for (const json& f : fs) {
+    EXPECT_EQ(f["section"], "extreme magnitude") << f.dump(1);
+    EXPECT_EQ(f["input_class"], "extreme magnitude") << f.dump(1);
+  }
+  // Ranked defects come first: every extreme finding ranks after every ordinary/near-singular one.
+  int last_defect = 0, first_extreme = 1 << 30;
+  for (const json& f : report["findings"]) {
+    if (f["rank"].is_null()) continue;
+    if (f["section"] == "defect") last_defect = std::max(last_defect, f["rank"].get<int>());
+    if (f["section"] == "extreme magnitude") first_extreme = std::min(first_extreme, f["rank"].get<int>());
+  }
+  EXPECT_LT(last_defect, first_extreme);
+}
+
+TEST_F(PlantedDefects, CorrectFunctionsProduceNoFinding) {
+  for (const char* fn : {"planted::multiply", "planted::rotate", "planted::to_matrix", "planted::from_matrix"})
+    EXPECT_TRUE(findings(fn).empty()) << fn << " is orient's own code:\n" << markdown;
+}
+
+}  // namespace
