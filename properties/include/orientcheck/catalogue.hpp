@@ -7,6 +7,7 @@
 #include "catalogue/interpolation_laws.hpp"
 #include "catalogue/matrix_laws.hpp"
 #include "catalogue/quaternion_laws.hpp"
+#include "catalogue/robustness_laws.hpp"
 #include "catalogue/transform_laws.hpp"
 #include "catalogue/two_vector_laws.hpp"
 #include "registry.hpp"
@@ -25,6 +26,7 @@ Registry catalogue() {
   add_transform_laws<B>(r);
   add_interpolation_laws<B>(r);
   add_bad_input_laws<B>(r);
+  add_robustness_laws<B>(r);
   return r;
 }
 
