@@ -286,6 +286,8 @@ struct Finding {
   Section section = Section::defect;
   TraceEntry worst;             // the worst call found (random search, then the climb)
   const Result* worst_result = nullptr;
+  TraceEntry worst_ordinary;    // the worst for an ordinary input, when there is one
+  const Result* worst_ordinary_result = nullptr;
   TraceEntry shrunk;            // the shrunk counterexample's blamed call, when it is this finding's
   const Result* shrunk_result = nullptr;
   std::vector<const Result*> failures;
@@ -346,6 +348,10 @@ std::vector<Finding> findings_of(const std::vector<Result>& results) {
       f.worst = e;
       f.worst_result = &r;
     }
+    if (e.input_class == InputClass::ordinary && (f.worst_ordinary_result == nullptr || worse(e, f.worst_ordinary))) {
+      f.worst_ordinary = e;
+      f.worst_ordinary_result = &r;
+    }
     return f;
   };
   for (const Result& r : results) {
@@ -371,6 +377,7 @@ std::vector<Finding> findings_of(const std::vector<Result>& results) {
   for (auto& [key, f] : groups) {
     f.worst.retry = nullptr;  // the search is over
     f.shrunk.retry = nullptr;
+    f.worst_ordinary.retry = nullptr;
     out.push_back(std::move(f));
   }
   std::stable_sort(out.begin(), out.end(), [](const Finding& a, const Finding& b) {
@@ -535,6 +542,7 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
               {"where", where_text(f)},
               {"worst", worst_json(f.worst)},
               {"worst_precision", f.worst_result ? f.worst_result->backend->precision : ""},
+              {"worst_ordinary", f.worst_ordinary_result ? worst_json(f.worst_ordinary) : json(nullptr)},
               {"shrunk", f.shrunk_result ? worst_json(f.shrunk) : json(nullptr)},
               {"failing_cases", f.failing_cases},
               {"cases_searched", f.cases_searched},
@@ -564,6 +572,9 @@ void finding_markdown(std::ostringstream& s, const Finding& f, const Conformance
   s << "   - worst input: " << md_escape(f.worst.inputs) << "; observed " << md_escape(f.worst.observed) << "; orient in MPFR "
     << md_escape(f.worst.expected.empty() ? "(none)" : f.worst.expected) << (f.worst.note.empty() ? "" : " [" + md_escape(f.worst.note) + "]")
     << (f.climb_improvements > 0 ? fmt::format(" (after {} climbing steps)", f.climb_improvements) : std::string()) << "\n";
+  if (f.worst_ordinary_result != nullptr && f.worst.input_class != InputClass::ordinary)
+    s << "   - worst for an ordinary input: " << md_escape(error_text(f.worst_ordinary, f.worst_ordinary_result->backend->precision))
+      << ", " << to_string(f.worst_ordinary.kind) << ", at " << md_escape(f.worst_ordinary.inputs) << "\n";
   if (f.shrunk_result != nullptr)
     s << "   - shrunk counterexample (" << f.shrunk_result->backend->precision << " `" << f.shrunk_result->property
       << "`): " << md_escape(f.shrunk.inputs) << " → " << md_escape(error_text(f.shrunk, f.shrunk_result->backend->precision))
@@ -905,9 +916,13 @@ int run_conformance(const ConformanceOptions& o) {
     return 2;
   }
   std::vector<Finding> findings = findings_of(results);
-  const std::string json_path = o.json_path.empty() ? o.out_dir + "/conformance.json" : o.json_path;
-  const std::string md_path = o.markdown_path.empty() ? o.out_dir + "/conformance.md" : o.markdown_path;
-  if (!write_repros(o, findings)) return 2;
+  // --out-dir - : no files, unless --json / --markdown / --repro-dir name one.
+  const bool no_dir = o.out_dir == "-";
+  const std::string json_path = o.json_path.empty() ? (no_dir ? "-" : o.out_dir + "/conformance.json") : o.json_path;
+  const std::string md_path = o.markdown_path.empty() ? (no_dir ? "-" : o.out_dir + "/conformance.md") : o.markdown_path;
+  ConformanceOptions ro = o;
+  if (no_dir && ro.repro_dir.empty()) ro.repro_dir = "-";
+  if (!write_repros(ro, findings)) return 2;
   if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings).dump(1) + "\n", "orientcheck conformance"))
     return 2;
   if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings), "orientcheck conformance")) return 2;
@@ -940,7 +955,7 @@ void add_conformance_command(CLI::App& app, int& exit_code) {
   sub->add_option("--precisions", options->precisions, "Only these precisions: float, double")->delimiter(',');
   sub->add_option("--properties", options->properties, "Only these property ids (comma-separated; 'prefix*' matches a prefix)")
       ->delimiter(',');
-  sub->add_option("--out-dir", options->out_dir, "Directory for conformance.json and conformance.md")->capture_default_str();
+  sub->add_option("--out-dir", options->out_dir, "Directory for conformance.json, conformance.md and repro/ ('-': none)")->capture_default_str();
   sub->add_option("--json", options->json_path, "JSON output file ('-': none)");
   sub->add_option("--repro-dir", options->repro_dir,
                   "Directory for the findings' standalone reproduction programs (default <out-dir>/repro; '-': none)");

@@ -232,43 +232,41 @@ T perturb(std::mt19937_64& g, double scale, const T& v) {
   return nudge(g, scale, v, 0.0);
 }
 
+/// Rescale v to length m (computed in double: the inputs' magnitudes are kept as they were).
+template <class V, class T>
+V with_length(const V& v, double now, double m) {
+  if (!(now > 0) || !(m > 0) || !std::isfinite(m / now)) return v;
+  return v * T(m / now);
+}
+
+// Perturbations move an input's direction, never its magnitude: a quaternion keeps its norm (a
+// unit one stays unit to rounding, a near-unit one of a robustness law keeps its 1 + d, a tiny
+// one of an inverse law stays tiny) and a vector its length, and a matrix is turned by a small
+// rotation, which keeps M^T M (its distance from orthogonal). So the climb searches the inputs a
+// law gives the function, instead of wandering into inputs the function does not promise to take.
 template <class T>
 orient::Quat<T> perturb(std::mt19937_64& g, double scale, const orient::Quat<T>& q) {
   const double m = std::sqrt(d(q.w) * d(q.w) + d(q.x) * d(q.x) + d(q.y) * d(q.y) + d(q.z) * d(q.z));
   orient::Quat<T> p{nudge(g, scale, q.w, m), nudge(g, scale, q.x, m), nudge(g, scale, q.y, m), nudge(g, scale, q.z, m)};
-  // A unit input stays unit (to rounding): laws pass rotations as rounded unit quaternions, and
-  // a function documented for unit input must not be blamed for a non-unit one.
-  if (std::fabs(m - 1) <= 64 * d(std::numeric_limits<T>::epsilon())) p = orient::normalized(p);
-  return p;
+  if (std::fabs(m - 1) <= 64 * d(std::numeric_limits<T>::epsilon())) return orient::normalized(p);
+  const double n = std::sqrt(d(p.w) * d(p.w) + d(p.x) * d(p.x) + d(p.y) * d(p.y) + d(p.z) * d(p.z));
+  return with_length<orient::Quat<T>, T>(p, n, m);
 }
 
 template <class T>
 orient::Vec3<T> perturb(std::mt19937_64& g, double scale, const orient::Vec3<T>& v) {
   const double m = std::sqrt(d(v.x) * d(v.x) + d(v.y) * d(v.y) + d(v.z) * d(v.z));
   orient::Vec3<T> p{nudge(g, scale, v.x, m), nudge(g, scale, v.y, m), nudge(g, scale, v.z, m)};
-  if (std::fabs(m - 1) <= 64 * d(std::numeric_limits<T>::epsilon())) p = orient::normalized(p);  // a unit axis stays unit
-  return p;
+  if (std::fabs(m - 1) <= 64 * d(std::numeric_limits<T>::epsilon())) return orient::normalized(p);  // a unit axis stays unit
+  const double n = std::sqrt(d(p.x) * d(p.x) + d(p.y) * d(p.y) + d(p.z) * d(p.z));
+  return with_length<orient::Vec3<T>, T>(p, n, m);
 }
 
 template <class T>
 orient::Mat3<T> perturb(std::mt19937_64& g, double scale, const orient::Mat3<T>& m) {
-  double dev = 0;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) {
-      double s = 0;
-      for (std::size_t k = 0; k < 3; ++k) s += d(m.m[k][i]) * d(m.m[k][j]);
-      dev = std::fmax(dev, std::fabs(s - (i == j ? 1.0 : 0.0)));
-    }
-  if (dev <= 64 * d(std::numeric_limits<T>::epsilon())) {
-    // A rotation matrix stays one: turned by a small rotation (computed and applied in T).
-    std::uniform_real_distribution<double> u(-1, 1);
-    const orient::Quat<T> small = orient::normalized(orient::Quat<T>{T(1), T(scale * u(g)), T(scale * u(g)), T(scale * u(g))});
-    return orient::matrix_from_quat(small) * m;
-  }
-  orient::Mat3<T> p = m;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 3; ++c) p.m[r][c] = nudge(g, scale, m.m[r][c], 1.0);
-  return p;
+  std::uniform_real_distribution<double> u(-1, 1);
+  const orient::Quat<T> small = orient::normalized(orient::Quat<T>{T(1), T(scale * u(g)), T(scale * u(g)), T(scale * u(g))});
+  return orient::matrix_from_quat(small) * m;
 }
 
 template <class T>

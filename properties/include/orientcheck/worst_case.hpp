@@ -11,9 +11,10 @@
 //     and every failing case's input class and reasons are counted ("where it fails").
 //  2. hill climb: from each function's worst defect call, the same call is re-evaluated at
 //     perturbed inputs (TraceEntry::retry; perturbations keep unit inputs unit and rotation
-//     matrices orthogonal, trace_inputs.hpp) over relative scales from 1e-1 down to 1e-14,
-//     keeping a move when the error grows and the input stays in its class group (ordinary and
-//     near-singular together, extreme magnitude apart). Every error of the result is measured
+//     matrices orthogonal, magnitudes as they were: trace_inputs.hpp) over relative scales
+//     from 1e-1 down to 1e-14, keeping a move when the error grows and the input stays in its
+//     input class (so each class gets its own worst: the finding can say how bad it is for
+//     ordinary inputs and how bad near a singularity). Every error of the result is measured
 //     against orient's answer in MPFR at that very input, so the worst error is proven there.
 #pragma once
 
@@ -118,10 +119,6 @@ inline bool better(const TraceEntry& a, const TraceEntry& b) {
   return error_score(a) > error_score(b);
 }
 
-inline bool same_group(InputClass a, InputClass b) {
-  return (a == InputClass::extreme) == (b == InputClass::extreme);
-}
-
 inline void climb(FunctionWorst& f, const std::vector<DeclaredConvention>& declared, int budget, std::uint64_t seed) {
   if (!f.worst.retry || f.worst.kind == ErrorKind::not_finite) return;
   std::mt19937_64 g(seed);
@@ -133,7 +130,7 @@ inline void climb(FunctionWorst& f, const std::vector<DeclaredConvention>& decla
         TraceEntry candidate = f.worst.retry(g, scale);
         ++f.climb_evaluations;
         if (category_of(candidate, declared) != BlameCategory::defect) continue;
-        if (!same_group(candidate.input_class, f.worst.input_class)) continue;
+        if (candidate.input_class != f.worst.input_class) continue;  // the worst of its own input class
         if (!better(candidate, f.worst)) continue;
         f.worst = std::move(candidate);
         ++f.climb_improvements;

@@ -253,8 +253,14 @@ void per_convention(Registry& r, const std::string& id, const std::string& text,
     for (std::size_t i = 0; i < cs.size(); ++i) {
       if (!eligible(cs, cs[i])) continue;
       any = true;
-      const std::string name(orient::name(cs[i].sequence));
-      r.add(id + "[" + name + "]", text + " (convention " + name + ")", tolerance,
+      // A library may list the same sequence twice (Eigen: eulerAngles and EulerAngles): the
+      // second one is "<name> #2", and so on, so every id stays unique.
+      std::string name(orient::name(cs[i].sequence));
+      int same = 1;
+      for (std::size_t j = 0; j < i; ++j)
+        if (cs[j].sequence == cs[i].sequence) ++same;
+      if (same > 1) name += " #" + std::to_string(same);
+      r.add(id + "[" + name + "]", text, tolerance,
             functions + " [" + name + ": " + cs[i].functions + "]", [body, i] { body(BackendTag<B>{}, i); });
     }
     if (!any) r.not_applicable(id, text, tolerance, "backend lists no " + what);

@@ -159,7 +159,17 @@ void add_interpolation_laws(Registry& r) {
                 }
                 const T s = orient::math::sin(angle4(p, q));
                 const T kappa = (!tr.shortest_path && orient::dot(p, q) < T(0)) ? T(T(1) / orient::math::max(s, orient::eps<T>())) : T(1);
-                OC_ASSERT(rotations_close(fn(p, q, t), fn(q, p, T(T(1) - t)), T(ulps<T>(32) * kappa)));
+                const Quat<T> a = fn(p, q, t), b = fn(q, p, T(T(1) - t));
+                // A method that does not normalize (lerp) returns exactly 0 for q = -p at t = 1/2,
+                // the midpoint of a chord through the origin: no rotation, and the same on both
+                // sides. rotations_close rejects a zero result (it is no rotation), so equality of
+                // two exact zeros is checked here, and only for such a method.
+                const auto zero = [](const Quat<T>& x) { return x.w == T(0) && x.x == T(0) && x.y == T(0) && x.z == T(0); };
+                if (!tr.normalizes && zero(a) && zero(b)) {
+                  RC_TAG("both sides exactly 0 (a non-normalizing blend of antipodal keys at the midpoint)");
+                  return;
+                }
+                OC_ASSERT(rotations_close(a, b, T(ulps<T>(32) * kappa)));
               },
               known_fail("symmetric"));
       }
