@@ -1,0 +1,85 @@
+// bullet 3.24 (float): btQuaternion::slerp(q, t) — lost precision.
+// Reproduction of orientcheck conformance finding bullet-interpolate-slerp-extreme-f1d4b9, found with bullet 3.24
+// (orientcheck call interpolate[slerp]).
+//
+// Expected: slerp along the short arc (btQuaternion.h:588-594 blends towards -q when p.q < 0): the
+// unit quaternion a fraction t of the way from p to +-q at constant angular velocity.
+// orientcheck observed (w=-0x1.fffff8p-1, x=-0x1.42p-142, y=0x1.55fcdp-11, z=0x1.33d3b4p-13);
+// rotation angle (rad) = 0.000563877 (lost precision).
+//
+// Build: /usr/bin/c++ -std=c++20 -O2 -DNDEBUG -I/usr/include/bullet bullet-interpolate-slerp-extreme-f1d4b9.cpp -o bullet-interpolate-slerp-extreme-f1d4b9
+// Exit status: 1 if the defect reproduces, 0 if not, 2 on an internal error.
+#include <LinearMath/btMatrix3x3.h>
+#include <LinearMath/btQuaternion.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+using T = float;  // the precision of the finding
+using R = long double;  // the error is measured in long double
+
+template <class X>
+bool all_finite(const X* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// |v| in long double (no overflow or underflow for float or double components).
+template <class X>
+R norm(const X* v, int n) {
+  R s = 0;
+  for (int i = 0; i < n; ++i) s += R(v[i]) * R(v[i]);
+  return std::sqrt(s);
+}
+
+// The angle between the rotations a and b stand for (orient::angle_between of a/|a| and b/|b|):
+// 4 atan2(|a - b'|, |a + b'|) with b' = b or -b, whichever is nearer to a.
+template <class X, class Y>
+R angle_between(const X* a, const Y* b) {
+  const R na = norm(a, 4), nb = norm(b, 4);
+  R dot = 0, d[4], s[4];
+  for (int i = 0; i < 4; ++i) dot += R(a[i]) * R(b[i]);
+  for (int i = 0; i < 4; ++i) {
+    const R bi = (dot < 0 ? -R(b[i]) : R(b[i])) / nb;
+    d[i] = R(a[i]) / na - bi;
+    s[i] = R(a[i]) / na + bi;
+  }
+  return 4 * std::atan2(norm(d, 4), norm(s, 4));
+}
+
+int main() {
+  // The input, exactly as in orientcheck's report (quaternions are (w, x, y, z)).
+  const T p[4] = {-0x1.fffff8p-1f, -0x1.42p-142f, 0x1.55fcdp-11f, 0x1.33d3b4p-13f};
+  const T q[4] = {-0x1p+0f, -0x1.1c74bp-16f, 0x1.bfabd6p-14f, -0x1.79a20cp-89f};
+  const T t = 0x1.feca7ep-2f;
+
+  // The call (as orientcheck's adapter properties/backends/bullet.hpp makes it).
+  const btQuaternion g = btQuaternion(p[1], p[2], p[3], p[0]).slerp(btQuaternion(q[1], q[2], q[3], q[0]), t);  // btQuaternion(x, y, z, w)
+  const T r[4] = {g.w(), g.x(), g.y(), g.z()};
+
+  // orient's answer for the same input, computed in MPFR and rounded to T.
+  const T want[4] = {-0x1.fffffep-1f, -0x1.1bc8bcp-17f, 0x1.8e9f34p-12f, 0x1.348dcap-14f};
+
+  std::printf("btQuaternion::slerp(q, t): (w=%a, x=%a, y=%a, z=%a)\n", r[0], r[1], r[2], r[3]);
+  std::printf("expected (orient, MPFR):   (w=%a, x=%a, y=%a, z=%a)\n", want[0], want[1], want[2], want[3]);
+
+  const bool finite = all_finite(r, 4);
+  // The error: the angle between the rotation r stands for and the expected one (rad); a zero r is 1.
+  const double error = norm(r, 4) == 0 ? 1.0 : double(angle_between(r, want));
+  const double eps = std::numeric_limits<T>::epsilon();
+  if (finite && std::isnan(error)) {
+    std::puts("internal error: the error is NaN for a finite result");
+    return 2;
+  }
+  if (finite) std::printf("error: %g = %.3g eps (rotation angle (rad))\n", error, error / eps);
+  else std::puts("error: the result is not finite");
+  const double recorded = 0x1.27a255b7ba205p-11;  // orientcheck's error here, 0.000563877
+
+  // Reproduced: not finite, or an error of at least half orientcheck's and above 4 eps
+  // (orientcheck's agrees_ulps: within it the result is as good as a correctly rounded one).
+  const bool reproduced = !finite || (error >= recorded / 2 && error > 4 * eps);
+  std::puts(reproduced ? "REPRODUCED" : "not reproduced");
+  return reproduced ? 1 : 0;
+}

@@ -1,0 +1,109 @@
+// eigen 3.4.0 (double): Eigen::EulerAngles<T, Eigen::EulerSystem<Eigen::EULER_X, Eigen::EULER_Y, Eigen::EULER_Z>>(Quaternion) — wrong rotation.
+// Reproduction of orientcheck conformance finding eigen-euler-from-quat-intrinsic-xyz-fd17ee, found with eigen 3.4.0
+// (orientcheck call euler.from_quat[intrinsic xyz]).
+//
+// Expected: angles whose rotation Rx(alpha) Ry(beta) Rz(gamma) (the library's own convention)
+// is q's rotation, outer angles in (-pi, pi], the middle one in [-pi/2, pi/2].
+// orientcheck observed (-0x1.c7c16b1fe3521p-73, 0x1.921fb543faebap+0, -0x1.c7c1d08c1d81dp-72);
+// rotation angle of the angles' rotation vs q (rad) = 3.14159 (wrong rotation).
+//
+// Build: /usr/bin/c++ -std=c++20 -O2 -DNDEBUG -I/usr/include/eigen3 eigen-euler-from-quat-intrinsic-xyz-fd17ee.cpp -o eigen-euler-from-quat-intrinsic-xyz-fd17ee
+// Exit status: 1 if the defect reproduces, 0 if not, 2 on an internal error.
+#include <Eigen/Geometry>
+#include <unsupported/Eigen/EulerAngles>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+using T = double;  // the precision of the finding
+using R = long double;  // the error is measured in long double
+
+template <class X>
+bool all_finite(const X* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// |v| in long double (no overflow or underflow for float or double components).
+template <class X>
+R norm(const X* v, int n) {
+  R s = 0;
+  for (int i = 0; i < n; ++i) s += R(v[i]) * R(v[i]);
+  return std::sqrt(s);
+}
+
+// The angle between the rotations a and b stand for (orient::angle_between of a/|a| and b/|b|):
+// 4 atan2(|a - b'|, |a + b'|) with b' = b or -b, whichever is nearer to a.
+template <class X, class Y>
+R angle_between(const X* a, const Y* b) {
+  const R na = norm(a, 4), nb = norm(b, 4);
+  R dot = 0, d[4], s[4];
+  for (int i = 0; i < 4; ++i) dot += R(a[i]) * R(b[i]);
+  for (int i = 0; i < 4; ++i) {
+    const R bi = (dot < 0 ? -R(b[i]) : R(b[i])) / nb;
+    d[i] = R(a[i]) / na - bi;
+    s[i] = R(a[i]) / na + bi;
+  }
+  return 4 * std::atan2(norm(d, 4), norm(s, 4));
+}
+
+// The Hamilton product a b of quaternions (w, x, y, z).
+void multiply(const R* a, const R* b, R* out) {
+  out[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  out[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  out[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  out[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+// The quaternion of Euler angles e about the axes "abc" (orient's meaning): intrinsic
+// Ra(e[0]) Rb(e[1]) Rc(e[2]), extrinsic Rc(e[2]) Rb(e[1]) Ra(e[0]).
+template <class X>
+void euler_quat(const char* axes, bool intrinsic, const X* e, R* out) {
+  R q[4] = {1, 0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    const int i = intrinsic ? k : 2 - k;
+    R f[4] = {std::cos(R(e[i]) / 2), 0, 0, 0}, t[4];
+    f[1 + (axes[i] - 'x')] = std::sin(R(e[i]) / 2);
+    multiply(q, f, t);
+    for (int j = 0; j < 4; ++j) q[j] = t[j];
+  }
+  for (int j = 0; j < 4; ++j) out[j] = q[j];
+}
+
+int main() {
+  // The input, exactly as in orientcheck's report (quaternions are (w, x, y, z)).
+  const T q[4] = {0x1.8f5a0be000d92p-55, -0x1.6a09e667c0e5dp-1, 0x1.8f5a0be000d9p-55, -0x1.6a09e667c0e5ep-1};
+
+  // The call (as orientcheck's adapter properties/backends/eigen.hpp makes it).
+  const Eigen::EulerAngles<T, Eigen::EulerSystem<Eigen::EULER_X, Eigen::EULER_Y, Eigen::EULER_Z>> ea(Eigen::Quaternion<T>(q[0], q[1], q[2], q[3]));  // Quaternion(w, x, y, z)
+  const T r[3] = {ea.alpha(), ea.beta(), ea.gamma()};
+
+  // orient's answer for the same input, computed in MPFR and rounded to T.
+  const T want[3] = {-0x1.cb3b399d747f2p-55, 0x1.921fb54442d18p+0, -0x1.921fb54442d18p+1};
+
+  std::printf("Eigen::EulerAngles<T, Eigen::EulerSystem<Eigen::EULER_X, Eigen::EULER_Y, Eigen::EULER_Z>>(Quaternion): (%a, %a, %a)\n", r[0], r[1], r[2]);
+  std::printf("expected (orient, MPFR):                                                                               (%a, %a, %a)\n", want[0], want[1], want[2]);
+
+  const bool finite = all_finite(r, 3);
+  // The error: the angle between the rotation of the returned angles (orient's intrinsic xyz)
+  // and q's rotation (rad).
+  R rot[4];
+  euler_quat("xyz", true, r, rot);
+  const double error = double(angle_between(rot, q));
+  const double eps = std::numeric_limits<T>::epsilon();
+  if (finite && std::isnan(error)) {
+    std::puts("internal error: the error is NaN for a finite result");
+    return 2;
+  }
+  if (finite) std::printf("error: %g = %.3g eps (rotation angle of the angles' rotation vs q (rad))\n", error, error / eps);
+  else std::puts("error: the result is not finite");
+  const double recorded = 0x1.921fb54442d18p+1;  // orientcheck's error here, 3.14159
+
+  // Reproduced: not finite, or an error of at least half orientcheck's and above 1e-3
+  // (orientcheck's wrong_threshold: beyond it the result is a different rotation / a wrong value).
+  const bool reproduced = !finite || (error >= recorded / 2 && error > 0.001);
+  std::puts(reproduced ? "REPRODUCED" : "not reproduced");
+  return reproduced ? 1 : 0;
+}

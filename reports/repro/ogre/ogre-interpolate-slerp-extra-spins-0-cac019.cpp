@@ -1,0 +1,87 @@
+// ogre 1.12.10 (float): Ogre::Quaternion::SlerpExtraSpins(t, p, q, 0) — garbage.
+// Reproduction of orientcheck conformance finding ogre-interpolate-slerp-extra-spins-0-cac019, found with ogre 1.12.10
+// (orientcheck call interpolate[slerp_extra_spins_0]).
+//
+// Expected: slerp along the given sign (shortestPath = false: the long way for p.q < 0): the unit quaternion
+// a fraction t of the way from p to q at constant angular velocity ("Slerp(0, A, B) = A, Slerp(1, A, B) = B").
+// orientcheck observed (w=0x1.5fe08p+1, x=-0x1.c330a8p+1, y=0x1.cp-1, z=-0x1.3d3fbp+5);
+// rotation angle (rad) = 3.14106 (garbage).
+//
+// Build: /usr/bin/c++ -std=c++20 -O2 -DNDEBUG -I/usr/include/OGRE ogre-interpolate-slerp-extra-spins-0-cac019.cpp -o ogre-interpolate-slerp-extra-spins-0-cac019 /usr/lib/x86_64-linux-gnu/libOgreMain.so.1.12.10
+// Exit status: 1 if the defect reproduces, 0 if not, 2 on an internal error.
+#include <OgreMatrix3.h>
+#include <OgreQuaternion.h>
+#include <OgreVector.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+using T = float;  // the precision of the finding
+using R = long double;  // the error is measured in long double
+
+template <class X>
+bool all_finite(const X* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// |v| in long double (no overflow or underflow for float or double components).
+template <class X>
+R norm(const X* v, int n) {
+  R s = 0;
+  for (int i = 0; i < n; ++i) s += R(v[i]) * R(v[i]);
+  return std::sqrt(s);
+}
+
+// The angle between the rotations a and b stand for (orient::angle_between of a/|a| and b/|b|):
+// 4 atan2(|a - b'|, |a + b'|) with b' = b or -b, whichever is nearer to a.
+template <class X, class Y>
+R angle_between(const X* a, const Y* b) {
+  const R na = norm(a, 4), nb = norm(b, 4);
+  R dot = 0, d[4], s[4];
+  for (int i = 0; i < 4; ++i) dot += R(a[i]) * R(b[i]);
+  for (int i = 0; i < 4; ++i) {
+    const R bi = (dot < 0 ? -R(b[i]) : R(b[i])) / nb;
+    d[i] = R(a[i]) / na - bi;
+    s[i] = R(a[i]) / na + bi;
+  }
+  return 4 * std::atan2(norm(d, 4), norm(s, 4));
+}
+
+int main() {
+  // The input, exactly as in orientcheck's report (quaternions are (w, x, y, z)).
+  const T p[4] = {0x1.528bfep-25f, -0x1.551648p-27f, -0x1p+0f, 0x1.5e36e2p-13f};
+  const T q[4] = {-0x1.6c9e66p-17f, 0x1.d22a5cp-17f, 0x1p+0f, -0x1.6abd9p-17f};
+  const T t = 0x1.fc61d4p-1f;
+
+  // The call (as orientcheck's adapter properties/backends/ogre.hpp makes it).
+  const Ogre::Quaternion P(p[0], p[1], p[2], p[3]), Q(q[0], q[1], q[2], q[3]);  // Quaternion(w, x, y, z)
+  const Ogre::Quaternion g = Ogre::Quaternion::SlerpExtraSpins(t, P, Q, 0);
+  const T r[4] = {g.w, g.x, g.y, g.z};
+
+  // orient's answer for the same input, computed in MPFR and rounded to T.
+  const T want[4] = {-0x1.93a9e4p-10f, 0x1.02ca88p-9f, 0x1.ffdfbcp-1f, 0x1.69316cp-6f};
+
+  std::printf("Ogre::Quaternion::SlerpExtraSpins(t, p, q, 0): (w=%a, x=%a, y=%a, z=%a)\n", r[0], r[1], r[2], r[3]);
+  std::printf("expected (orient, MPFR):                       (w=%a, x=%a, y=%a, z=%a)\n", want[0], want[1], want[2], want[3]);
+
+  const bool finite = all_finite(r, 4);
+  // The error: the angle between the rotation r stands for and the expected one (rad); a zero r is 1.
+  const double error = norm(r, 4) == 0 ? 1.0 : double(angle_between(r, want));
+  const double eps = std::numeric_limits<T>::epsilon();
+  if (finite && std::isnan(error)) {
+    std::puts("internal error: the error is NaN for a finite result");
+    return 2;
+  }
+  if (finite) std::printf("error: %g = %.3g eps (rotation angle (rad))\n", error, error / eps);
+  else std::puts("error: the result is not finite");
+  const double recorded = 0x1.920e3ad574edbp+1;  // orientcheck's error here, 3.14106
+
+  // Reproduced: not finite, or an error of at least half orientcheck's and above 1e-3
+  // (orientcheck's wrong_threshold: beyond it the result is a different rotation / a wrong value).
+  const bool reproduced = !finite || (error >= recorded / 2 && error > 0.001);
+  std::puts(reproduced ? "REPRODUCED" : "not reproduced");
+  return reproduced ? 1 : 0;
+}

@@ -1,0 +1,100 @@
+// tf2 0.7.6 (double): tf2::shortestArcQuatNormalize2(Vector3&, Vector3&) — garbage.
+// Reproduction of orientcheck conformance finding tf2-rotation-between-7a6470, found with tf2 0.7.6
+// (orientcheck call rotation_between).
+//
+// Expected: the minimal rotation taking the direction of a to the direction of b: r a r^-1 is
+// parallel to b, and r turns by the angle between a and b.
+// orientcheck observed (w=0x1.6a09e667f3bcdp-27, x=0x0p+0, y=0x0p+0, z=0x0p+0);
+// angle between rotated a and b (rad) = 3.14159 (garbage).
+//
+// Build: /usr/bin/c++ -std=c++20 -O2 -DNDEBUG tf2-rotation-between-7a6470.cpp -o tf2-rotation-between-7a6470
+// Exit status: 1 if the defect reproduces, 0 if not, 2 on an internal error.
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+using T = double;  // the precision of the finding
+using R = long double;  // the error is measured in long double
+
+template <class X>
+bool all_finite(const X* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// |v| in long double (no overflow or underflow for float or double components).
+template <class X>
+R norm(const X* v, int n) {
+  R s = 0;
+  for (int i = 0; i < n; ++i) s += R(v[i]) * R(v[i]);
+  return std::sqrt(s);
+}
+
+// The Hamilton product a b of quaternions (w, x, y, z).
+void multiply(const R* a, const R* b, R* out) {
+  out[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  out[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  out[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  out[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+// r (0, v) r^-1 for any nonzero r: the rotation r stands for, applied to v.
+template <class X, class Y>
+void rotate(const X* r, const Y* v, R* out) {
+  const R n2 = norm(r, 4) * norm(r, 4);
+  const R q[4] = {R(r[0]), R(r[1]), R(r[2]), R(r[3])}, c[4] = {R(r[0]), -R(r[1]), -R(r[2]), -R(r[3])};
+  const R p[4] = {0, R(v[0]), R(v[1]), R(v[2])};
+  R t[4], u[4];
+  multiply(q, p, t);
+  multiply(t, c, u);
+  for (int i = 0; i < 3; ++i) out[i] = u[i + 1] / n2;
+}
+
+// The angle between vectors u and v: atan2(|u x v|, u . v), accurate near 0 and pi.
+template <class X, class Y>
+R vector_angle(const X* u, const Y* v) {
+  const R c[3] = {R(u[1]) * R(v[2]) - R(u[2]) * R(v[1]), R(u[2]) * R(v[0]) - R(u[0]) * R(v[2]),
+                  R(u[0]) * R(v[1]) - R(u[1]) * R(v[0])};
+  return std::atan2(norm(c, 3), R(u[0]) * R(v[0]) + R(u[1]) * R(v[1]) + R(u[2]) * R(v[2]));
+}
+
+int main() {
+  // The input, exactly as in orientcheck's report.
+  const T a[3] = {0x1.ad919889ae957p-2, 0x0p+0, -0x1.d0c54394f862p-1};
+  const T b[3] = {-0x1.cde3bd570ffa1p-12, -0x0p+0, 0x1.f3bd72bf564cep-11};
+
+  // The call (as orientcheck's adapter properties/backends/tf2.hpp makes it).
+  tf2::Vector3 v0(a[0], a[1], a[2]), v1(b[0], b[1], b[2]);  // normalized in place by the call
+  const tf2::Quaternion g = tf2::shortestArcQuatNormalize2(v0, v1);
+  const T r[4] = {g.w(), g.x(), g.y(), g.z()};
+
+  // orient's answer for the same input, computed in MPFR and rounded to T.
+  const T want[4] = {0x1.e8725ff1c7ca6p-59, 0x0p+0, 0x1p+0, 0x0p+0};
+
+  std::printf("tf2::shortestArcQuatNormalize2(Vector3&, Vector3&): (w=%a, x=%a, y=%a, z=%a)\n", r[0], r[1], r[2], r[3]);
+  std::printf("expected (orient, MPFR):                            (w=%a, x=%a, y=%a, z=%a)\n", want[0], want[1], want[2], want[3]);
+
+  const bool finite = all_finite(r, 4);
+  // The error: the angle between r a r^-1 and b (rad); a zero r counts as 1.
+  R moved[3];
+  rotate(r, a, moved);
+  const double error = norm(r, 4) == 0 ? 1.0 : double(vector_angle(moved, b));
+  const double eps = std::numeric_limits<T>::epsilon();
+  if (finite && std::isnan(error)) {
+    std::puts("internal error: the error is NaN for a finite result");
+    return 2;
+  }
+  if (finite) std::printf("error: %g = %.3g eps (angle between rotated a and b (rad))\n", error, error / eps);
+  else std::puts("error: the result is not finite");
+  const double recorded = 0x1.921fb54442d18p+1;  // orientcheck's error here, 3.14159
+
+  // Reproduced: not finite, or an error of at least half orientcheck's and above 1e-3
+  // (orientcheck's wrong_threshold: beyond it the result is a different rotation / a wrong value).
+  const bool reproduced = !finite || (error >= recorded / 2 && error > 0.001);
+  std::puts(reproduced ? "REPRODUCED" : "not reproduced");
+  return reproduced ? 1 : 0;
+}
