@@ -8,6 +8,7 @@
 // orient's answer computed in MPFR; the worst call is the failure's error. Failures are then
 // grouped into findings (library × function × kind of error) and ranked by severity.
 #include "conformance.hpp"
+#include "rapidcheck_configuration.hpp"
 #include "repro.hpp"
 #include "write_file.hpp"
 
@@ -169,13 +170,16 @@ rc::detail::TestParams params_for(const ConformanceOptions& o) {
 
 std::string test_id(const Backend& b, const Property& p) { return b.library + "/" + b.precision + "/" + p.id; }
 
-/// A seed of its own for each property's worst-case search: FNV-1a of the test id, mixed with
-/// the run's seed (std::hash is not specified to be stable).
-std::uint64_t search_seed(std::uint64_t seed, const std::string& id) {
+/// FNV-1a: a hash that is the same on every platform and run (std::hash is not specified to be).
+std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : id) h = (h ^ c) * 1099511628211ull;
-  return h ^ (seed * 0x9E3779B97F4A7C15ull);
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
 }
+
+/// A seed of its own for each property's worst-case search: the test id's hash mixed with the
+/// run's seed.
+std::uint64_t search_seed(std::uint64_t seed, const std::string& id) { return fnv1a(id) ^ (seed * 0x9E3779B97F4A7C15ull); }
 
 Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
   Result r;
@@ -313,14 +317,8 @@ std::string slug(const std::string& s) {
 }
 
 std::string finding_id(const std::string& library, const std::string& capability, const std::string& function, Section s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : library + "|" + function + "|" + section_name(s)) h = (h ^ c) * 1099511628211ull;
+  const std::uint64_t h = fnv1a(library + "|" + function + "|" + section_name(s));
   return fmt::format("{}-{}{}-{:06x}", library, slug(capability), s == Section::extreme ? "-extreme" : "", h & 0xffffff);
-}
-
-bool worse(const TraceEntry& a, const TraceEntry& b) {
-  if (a.kind != b.kind) return a.kind > b.kind;
-  return error_score(a) > error_score(b);
 }
 
 std::vector<Finding> findings_of(const std::vector<Result>& results) {
@@ -344,11 +342,11 @@ std::vector<Finding> findings_of(const std::vector<Result>& results) {
       f.cases_searched += r.search.cases_run;
     }
     f.precisions.insert(r.backend->precision);
-    if (worse(e, f.worst)) {
+    if (worse_call(e, f.worst)) {
       f.worst = e;
       f.worst_result = &r;
     }
-    if (e.input_class == InputClass::ordinary && (f.worst_ordinary_result == nullptr || worse(e, f.worst_ordinary))) {
+    if (e.input_class == InputClass::ordinary && (f.worst_ordinary_result == nullptr || worse_call(e, f.worst_ordinary))) {
       f.worst_ordinary = e;
       f.worst_ordinary_result = &r;
     }
@@ -865,20 +863,11 @@ int run_conformance(const ConformanceOptions& o) {
     return 2;
   }
 
-  // RapidCheck's global configuration prints "Using configuration: seed=..." when it is first
-  // loaded: a seed this command does not use (every property runs at --seed), so the line is
-  // swallowed here rather than left to confuse the reader of the run's output.
-  {
-    std::ostringstream swallowed;
-    std::streambuf* const old = std::cerr.rdbuf(swallowed.rdbuf());
-    try {
-      (void)rc::detail::configuration();
-    } catch (...) {
-      std::cerr.rdbuf(old);
-      std::cerr << "orientcheck conformance: RC_PARAMS is not a valid RapidCheck configuration\n";
-      return 2;
-    }
-    std::cerr.rdbuf(old);
+  // RapidCheck's global configuration, loaded with its (unused) seed line swallowed: every
+  // property runs at --seed.
+  if (const std::string err = load_rapidcheck_configuration_quietly(); !err.empty()) {
+    std::cerr << "orientcheck conformance: " << err << "\n";
+    return 2;
   }
   const rc::detail::TestParams params = params_for(o);
   std::vector<Result> results;

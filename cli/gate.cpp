@@ -26,6 +26,7 @@
 #include "orientcheck/accuracy/study.hpp"
 #include "orientcheck/core_catalogues.hpp"
 #include "orientcheck/registry.hpp"
+#include "rapidcheck_configuration.hpp"
 #include "write_file.hpp"
 
 namespace orientcheck::gate {
@@ -597,35 +598,21 @@ int write_budgets(const GateOptions& o, const std::vector<BackendCatalogue>& bac
   return 0;
 }
 
-/// RapidCheck's global configuration (RC_PARAMS), loaded once before any property runs. Loading
-/// it prints "Using configuration: seed=..." on stderr — a seed the gate does not use (it runs
-/// every property at the budgets file's [conformance] cases and seed; of RC_PARAMS it uses only
-/// reproduce=) — so that line is swallowed, and an invalid RC_PARAMS is an error of its own.
-/// Returns the error message, "" when RC_PARAMS is fine.
+/// RapidCheck's global configuration (RC_PARAMS), loaded once before any property runs, its seed
+/// line swallowed (cli/rapidcheck_configuration.hpp): the gate runs every property at the
+/// budgets file's [conformance] cases and seed and uses only reproduce= of RC_PARAMS, so any
+/// other key given there gets a note. Returns the error message, "" when RC_PARAMS is fine.
 std::string load_rapidcheck_configuration(bool quiet) {
+  if (std::string err = orientcheck::cli::load_rapidcheck_configuration_quietly(); !err.empty()) return err;
   const char* env = std::getenv("RC_PARAMS");
   std::vector<std::string> unused;
   if (env != nullptr) {
-    try {
-      (void)rc::detail::configFromString(env);
-    } catch (const std::exception& e) {
-      return fmt::format("RC_PARAMS=\"{}\" is not a valid RapidCheck configuration: {}", env, e.what());
-    }
     std::istringstream words(env);
     for (std::string w; words >> w;) {
       const std::string key = w.substr(0, w.find('='));
       if (key != "reproduce" && w.find('=') != std::string::npos) unused.push_back(key);
     }
   }
-  std::ostringstream swallowed;
-  std::streambuf* const old = std::cerr.rdbuf(swallowed.rdbuf());
-  try {
-    (void)rc::detail::configuration();
-  } catch (...) {
-    std::cerr.rdbuf(old);
-    throw;
-  }
-  std::cerr.rdbuf(old);
   if (!unused.empty() && !quiet) {
     std::string keys;
     for (const auto& k : unused) keys += (keys.empty() ? "" : ", ") + k;

@@ -69,6 +69,12 @@ inline BlameCategory category_of(const TraceEntry& e, const std::vector<Declared
 /// An error as a number to maximize: NaN (a non-finite result) above everything.
 inline double error_score(const TraceEntry& e) { return e.error == e.error ? e.error_eps : 1e300; }
 
+/// a is a worse call than b: a more severe kind, or the same kind and a larger error.
+inline bool worse_call(const TraceEntry& a, const TraceEntry& b) {
+  if (a.kind != b.kind) return a.kind > b.kind;
+  return error_score(a) > error_score(b);
+}
+
 /// The call a failing case is blamed on: the worst kind; among calls of that kind a defect
 /// before an undeclared representation difference before a declared convention; then the
 /// largest error. (A lost-precision call beside a wrong-branch one in the same case is not the
@@ -114,11 +120,6 @@ struct WorstCaseOptions {
 
 namespace worst_case_detail {
 
-inline bool better(const TraceEntry& a, const TraceEntry& b) {
-  if (a.kind != b.kind) return a.kind > b.kind;
-  return error_score(a) > error_score(b);
-}
-
 inline void climb(FunctionWorst& f, const std::vector<DeclaredConvention>& declared, int budget, std::uint64_t seed) {
   if (!f.worst.retry || f.worst.kind == ErrorKind::not_finite) return;
   std::mt19937_64 g(seed);
@@ -131,7 +132,7 @@ inline void climb(FunctionWorst& f, const std::vector<DeclaredConvention>& decla
         ++f.climb_evaluations;
         if (category_of(candidate, declared) != BlameCategory::defect) continue;
         if (candidate.input_class != f.worst.input_class) continue;  // the worst of its own input class
-        if (!better(candidate, f.worst)) continue;
+        if (!worse_call(candidate, f.worst)) continue;
         f.worst = std::move(candidate);
         ++f.climb_improvements;
         if (f.worst.kind == ErrorKind::not_finite) return;
@@ -194,7 +195,7 @@ inline WorstCaseSearch search_worst_case(const Property& p, const std::string& t
     const int cat = static_cast<int>(category_of(*b, declared));
     FunctionWorst& f = s.by_function[{b->capability, static_cast<int>(b->input_class), cat}];
     ++f.failing_cases;
-    if (f.failing_cases == 1 || worst_case_detail::better(*b, f.worst)) f.worst = *b;
+    if (f.failing_cases == 1 || worse_call(*b, f.worst)) f.worst = *b;
     for (const std::string& r : worst_case_detail::reasons_of(*b))
       ++s.reasons[{b->capability, b->input_class == InputClass::extreme, cat}][r];
   };
