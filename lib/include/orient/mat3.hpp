@@ -154,6 +154,12 @@ inline Vec3<T> gram_schmidt_residual(const Mat3<T>& a, const Vec3<T>& c0) {
 
 template <class T>
 inline Mat3<T> orthonormalized(const Mat3<T>& a) {
+  // Column 2 is never read (it is replaced by c0 × c1), so a NaN or Inf there would otherwise
+  // vanish into a finite rotation: propagate it as documented.
+  if (!isfinite(a)) {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    return Mat3<T>::from_rows({nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan});
+  }
   Vec3<T> c0 = normalized(a.column(0));
   if (c0 == Vec3<T>{}) c0 = {T(1), T(0), T(0)};
   Vec3<T> c1 = normalized(detail::gram_schmidt_residual(a, c0));
