@@ -11,7 +11,7 @@ target_include_directories(orientcheck_gate PUBLIC $<BUILD_INTERFACE:${CMAKE_CUR
 target_link_libraries(orientcheck_gate PUBLIC orientcheck_accuracy_engine orientcheck_core_catalogues CLI11::CLI11
                                        PRIVATE fmt::fmt toml11::toml11 orientcheck_warnings)
 
-add_executable(orientcheck main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp)
+add_executable(orientcheck main.cpp conformance.cpp bad_input_survey.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp)
 target_link_libraries(orientcheck PRIVATE orientcheck_backends orientcheck_core_catalogues CLI11::CLI11 fmt::fmt
                                           nlohmann_json::nlohmann_json orientcheck_accuracy_engine orientcheck_gate orientcheck_warnings)
 # The compiler flags of this build, for the accuracy JSON's provenance.
@@ -22,7 +22,7 @@ target_compile_definitions(orientcheck PRIVATE
 # inlines CLI11's option parsing (basic_string.h:234, _M_dataplus._M_p): not our code and not a
 # real null pointer; the rest of the warning set stays.
 # (a source property, so that it comes after the warning set's -Wnull-dereference).
-set_source_files_properties(main.cpp conformance.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp gate.cpp
+set_source_files_properties(main.cpp conformance.cpp bad_input_survey.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp gate.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # The report's plots and text from small inputs (plots rendered by gnuplot when present; label accuracy).
@@ -104,10 +104,17 @@ target_compile_definitions(repro_test PRIVATE "ORIENTCHECK_SOURCE_DIR=\"${PROJEC
 set_source_files_properties(tests/repro_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 gtest_discover_tests(repro_test PROPERTIES LABELS conformance TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 
+# The bad-input survey: probes in child processes, graded against documented results.
+add_executable(bad_input_survey_test tests/bad_input_survey_test.cpp bad_input_survey.cpp)
+target_include_directories(bad_input_survey_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bad_input_survey_test PRIVATE orientcheck_properties fmt::fmt nlohmann_json::nlohmann_json
+                                                    GTest::gtest_main orientcheck_warnings)
+gtest_discover_tests(bad_input_survey_test PROPERTIES LABELS conformance)
+
 # The conformance report's sections: a backend with one planted defect per category (documented
 # convention, a second defective Euler convention, a zero quaternion, a defect whose shrunk
 # counterexample understates it, an extreme-magnitude-only defect) lands where it belongs.
-add_executable(conformance_planted_test tests/conformance_planted_test.cpp conformance.cpp)
+add_executable(conformance_planted_test tests/conformance_planted_test.cpp conformance.cpp bad_input_survey.cpp)
 target_include_directories(conformance_planted_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_planted_test PRIVATE orientcheck_backends orientcheck_core_catalogues orientcheck_repro CLI11::CLI11 fmt::fmt
                                                         nlohmann_json::nlohmann_json GTest::gtest_main orientcheck_warnings)

@@ -8,6 +8,7 @@
 // orient's answer computed in MPFR; the worst call is the failure's error. Failures are then
 // grouped into findings (library × function × kind of error) and ranked by severity.
 #include "conformance.hpp"
+#include "bad_input_survey.hpp"
 #include "rapidcheck_configuration.hpp"
 #include "repro.hpp"
 #include "write_file.hpp"
@@ -41,7 +42,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr const char* schema_id = "orientcheck-conformance/2";
+constexpr const char* schema_id = "orientcheck-conformance/3";
 
 struct Backend {
   std::string library, version, precision;
@@ -49,7 +50,16 @@ struct Backend {
   std::function<Registry()> make;
   bool baseline = false;  // orient's own core
   std::vector<DeclaredConvention> declared;  // the conventions the library documents (backend.hpp)
+  std::vector<DeclaredBadInput> declared_bad_input;  // its documented results for bad input
+  std::function<std::size_t()> bad_input_probe_count;  // the bad-input survey (bad_input_survey.hpp)
+  std::function<BadInputSurveyRow(std::size_t)> bad_input_probe;
+  std::function<BadInputSurveyRow(std::size_t)> bad_input_probe_header;
 };
+
+Backend backend_of(const BackendCatalogue& c, bool baseline) {
+  return {c.library, c.version, c.precision, c.library_functions, c.make, baseline, c.declared_conventions,
+          c.declared_bad_input, c.bad_input_probe_count, c.bad_input_probe, c.bad_input_probe_header};
+}
 
 struct Result {
   const Backend* backend = nullptr;
@@ -72,12 +82,10 @@ struct Result {
 
 std::vector<Backend> all_backends(const ConformanceOptions& o) {
   std::vector<Backend> out;
-  out.push_back({"orient", "0.1.0", "float", {}, [] { return orient_core_catalogue_float(); }, true, {}});
-  out.push_back({"orient", "0.1.0", "double", {}, [] { return orient_core_catalogue_double(); }, true, {}});
-  for (BackendCatalogue& c : third_party_catalogues())
-    out.push_back({c.library, c.version, c.precision, c.library_functions, c.make, false, c.declared_conventions});
-  for (const BackendCatalogue& c : o.extra_backends)
-    out.push_back({c.library, c.version, c.precision, c.library_functions, c.make, false, c.declared_conventions});
+  out.push_back(backend_of(orient_core_backend_float(), true));
+  out.push_back(backend_of(orient_core_backend_double(), true));
+  for (const BackendCatalogue& c : third_party_catalogues()) out.push_back(backend_of(c, false));
+  for (const BackendCatalogue& c : o.extra_backends) out.push_back(backend_of(c, false));
   // float before double within a library, libraries in alphabetical order after orient.
   std::stable_sort(out.begin(), out.end(), [](const Backend& a, const Backend& b) {
     if (a.baseline != b.baseline) return a.baseline;
@@ -196,12 +204,9 @@ Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams
   r.counterexample = out.counterexample;
   r.reproduce = out.reproduce;
   if (out.status == Status::fail && out.shrunk_case) {
-    Trace& t = current_trace();
-    t.enabled = true;
-    replay(p, test_id(b, p), *out.shrunk_case, [] { current_trace().entries.clear(); }, params);
-    t.enabled = false;
-    r.evidence = std::move(t.entries);
-    t.entries.clear();
+    Trace recorder;  // the replay's evidence: the failing evaluation's library calls
+    replay(p, test_id(b, p), *out.shrunk_case, recorder, params);
+    r.evidence = std::move(recorder.entries);
     if (const TraceEntry* w = blamed_call(r.evidence, b.declared)) r.worst = static_cast<int>(w - r.evidence.data());
     if (!b.baseline && o.search_cases > 0 && !p.expected_to_fail) {
       WorstCaseOptions wo;
@@ -396,7 +401,18 @@ std::string join_set(const std::set<std::string>& s) {
   return out;
 }
 
+/// A broken documented bad-input result (traced.hpp, record_documented_bad_input): no error to
+/// measure, the library's own documentation is the yardstick.
+bool documented_bad_input(const TraceEntry& e) { return e.measure == "documented bad-input result"; }
+
+/// What the call should have returned: orient's answer in MPFR, or the library's documented result.
+std::string expected_text(const TraceEntry& e) {
+  if (documented_bad_input(e)) return "the library documents " + e.expected;
+  return "orient in MPFR " + (e.expected.empty() ? std::string("(none)") : e.expected);
+}
+
 std::string error_text(const TraceEntry& e, const std::string& precision) {
+  if (documented_bad_input(e)) return "not the documented result for bad input";
   if (!(e.error == e.error)) return "NaN/Inf";
   return fmt::format("{:.3g} ({}; {:.3g} ε of {})", e.error, e.measure, e.error_eps, precision);
 }
@@ -420,10 +436,10 @@ std::string where_text(const Finding& f) {
 std::string finding_sentence(const Finding& f) {
   const std::string prec = join_set(f.precisions);
   const std::string precision = f.worst_result ? f.worst_result->backend->precision : prec;
-  std::string s = fmt::format("{} {} ({}): `{}` — {}: worst error {} for {} input {}; observed {}, orient in MPFR: {}{}", f.library,
+  std::string s = fmt::format("{} {} ({}): `{}` — {}: worst error {} for {} input {}; observed {}, {}{}", f.library,
                               f.version, prec, f.function, to_string(f.worst.kind), error_text(f.worst, precision),
                               to_string(f.worst.input_class), f.worst.inputs, f.worst.observed,
-                              f.worst.expected.empty() ? "(none)" : f.worst.expected,
+                              expected_text(f.worst),
                               f.worst.note.empty() ? "" : " [" + f.worst.note + "]");
   return s;
 }
@@ -448,7 +464,7 @@ json worst_json(const TraceEntry& e) {
 }
 
 json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends, const std::vector<Result>& results,
-               const std::vector<Finding>& findings) {
+               const std::vector<Finding>& findings, const std::vector<SurveyLine>& survey) {
   json j;
   j["schema"] = schema_id;
   j["provenance"] = {{"command", canonical_command(o)},
@@ -464,12 +480,17 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
     json conv = json::array();
     for (const DeclaredConvention& d : b.declared)
       conv.push_back({{"key", d.key}, {"statement", d.statement}, {"evidence", d.evidence}});
+    json bad = json::array();
+    for (const DeclaredBadInput& d : b.declared_bad_input)
+      bad.push_back({{"function", d.function}, {"input", to_string(d.input)}, {"outcome", to_string(d.outcome)},
+                     {"evidence", d.evidence}});
     libs.push_back({{"library", b.library},
                     {"library_version", b.version},
                     {"precision", b.precision},
                     {"baseline", b.baseline},
                     {"functions", b.library_functions},
-                    {"declared_conventions", conv}});
+                    {"declared_conventions", conv},
+                    {"declared_bad_input", bad}});
   }
   j["libraries"] = libs;
   json rs = json::array();
@@ -556,6 +577,7 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
     fs.push_back(x);
   }
   j["findings"] = fs;
+  j["bad_input"] = survey_json(survey);
   return j;
 }
 
@@ -567,8 +589,8 @@ void finding_markdown(std::ostringstream& s, const Finding& f, const Conformance
   if (!f.worst.input_reason.empty()) s << " (" << md_escape(f.worst.input_reason) << ")";
   s << "  \n   id `" << f.id << "`  \n";
   s << "   - where: " << md_escape(where_text(f)) << "\n";
-  s << "   - worst input: " << md_escape(f.worst.inputs) << "; observed " << md_escape(f.worst.observed) << "; orient in MPFR "
-    << md_escape(f.worst.expected.empty() ? "(none)" : f.worst.expected) << (f.worst.note.empty() ? "" : " [" + md_escape(f.worst.note) + "]")
+  s << "   - worst input: " << md_escape(f.worst.inputs) << "; observed " << md_escape(f.worst.observed) << "; "
+    << md_escape(expected_text(f.worst)) << (f.worst.note.empty() ? "" : " [" + md_escape(f.worst.note) + "]")
     << (f.climb_improvements > 0 ? fmt::format(" (after {} climbing steps)", f.climb_improvements) : std::string()) << "\n";
   if (f.worst_ordinary_result != nullptr && f.worst.input_class != InputClass::ordinary)
     s << "   - worst for an ordinary input: " << md_escape(error_text(f.worst_ordinary, f.worst_ordinary_result->backend->precision))
@@ -579,6 +601,11 @@ void finding_markdown(std::ostringstream& s, const Finding& f, const Conformance
       << ", " << to_string(f.shrunk.kind) << "\n";
   if (f.convention != nullptr)
     s << "   - documented: " << md_escape(f.convention->statement) << " — `" << md_escape(f.convention->evidence) << "`\n";
+  if (documented_bad_input(f.worst) && f.worst_result != nullptr)
+    for (const DeclaredBadInput& d : f.worst_result->backend->declared_bad_input)
+      if (d.function == f.worst.capability && f.worst.input_reason == std::string("bad input: ") + describe(d.input))
+        s << "   - documented: " << md_escape(d.function) << " of a " << describe(d.input) << " returns "
+          << to_string(d.outcome) << " — `" << md_escape(d.evidence) << "`\n";
   s << "   - laws: ";
   for (std::size_t i = 0; i < f.failures.size(); ++i)
     s << (i ? ", " : "") << "`" << f.failures[i]->property << "` (" << f.failures[i]->backend->precision << ")";
@@ -589,7 +616,8 @@ void finding_markdown(std::ostringstream& s, const Finding& f, const Conformance
 }
 
 std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend>& backends,
-                          const std::vector<Result>& results, const std::vector<Finding>& findings) {
+                          const std::vector<Result>& results, const std::vector<Finding>& findings,
+                          const std::vector<SurveyLine>& survey) {
   std::ostringstream s;
   s << "# Conformance report\n\n"
     << "The property catalogue (properties/README.md) run unchanged against orient's core and every third-party "
@@ -692,6 +720,8 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
       if (r.status == Status::fail && !r.backend->baseline && !r.attributed() && !r.expected_to_fail)
         s << "- " << r.backend->library << " " << r.backend->precision << " `" << r.property << "`\n";
   }
+
+  s << survey_markdown(survey, canonical_command(o));
 
   // ---- matrix ----
   s << "\n## Matrix\n\n✓ pass, ✗ fail, · n/a (the library lacks the capability), E error.\n\n| property |";
@@ -874,6 +904,7 @@ int run_conformance(const ConformanceOptions& o) {
   results.reserve(backends.size() * 300);
   bool core_failed = false;
   std::size_t matched = 0;
+  std::vector<SurveyLine> survey;
   for (const Backend& b : backends) {
     const auto start = std::chrono::steady_clock::now();
     const Registry reg = b.make();
@@ -896,15 +927,20 @@ int run_conformance(const ConformanceOptions& o) {
       }
       results.push_back(std::move(r));
     }
+    // The bad-input survey: every probe in a child process (a crash is a result, not the end of the run).
+    const std::vector<BadInputSurveyRow> rows = run_bad_input_survey(b.bad_input_probe_count, b.bad_input_probe, b.bad_input_probe_header);
+    for (SurveyLine& l : survey_lines(b.library, b.precision, b.library_functions, b.declared_bad_input, rows))
+      survey.push_back(std::move(l));
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << fmt::format("{:<8} {:<10} {:<6}: {:3} pass, {:3} fail, {:3} n/a  ({:.0f} s)\n", b.library, b.version,
-                             b.precision, pass, fail, na, secs);
+    std::cerr << fmt::format("{:<8} {:<10} {:<6}: {:3} pass, {:3} fail, {:3} n/a, {} bad-input probes  ({:.0f} s)\n",
+                             b.library, b.version, b.precision, pass, fail, na, rows.size(), secs);
   }
   if (matched == 0) {
     std::cerr << "orientcheck conformance: no property matches --properties\n";
     return 2;
   }
   std::vector<Finding> findings = findings_of(results);
+  survey = merge_precisions(std::move(survey));
   // --out-dir - : no files, unless --json / --markdown / --repro-dir name one.
   const bool no_dir = o.out_dir == "-";
   const std::string json_path = o.json_path.empty() ? (no_dir ? "-" : o.out_dir + "/conformance.json") : o.json_path;
@@ -912,9 +948,9 @@ int run_conformance(const ConformanceOptions& o) {
   ConformanceOptions ro = o;
   if (no_dir && ro.repro_dir.empty()) ro.repro_dir = "-";
   if (!write_repros(ro, findings)) return 2;
-  if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings).dump(1) + "\n", "orientcheck conformance"))
+  if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings, survey).dump(1) + "\n", "orientcheck conformance"))
     return 2;
-  if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings), "orientcheck conformance")) return 2;
+  if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings, survey), "orientcheck conformance")) return 2;
   std::cerr << findings.size() << " findings in third-party libraries";
   if (json_path != "-") std::cerr << "; wrote " << json_path;
   if (md_path != "-") std::cerr << " and " << md_path;

@@ -631,16 +631,8 @@ std::string plural(std::size_t n, const std::string& one, const std::string& man
 
 std::vector<BackendCatalogue> with_orient_core(std::vector<BackendCatalogue> extra) {
   std::vector<BackendCatalogue> all;
-  BackendCatalogue f;
-  f.library = "orient";
-  f.version = "0.1.0";
-  f.precision = "float";
-  f.make = [] { return orient_core_catalogue_float(); };
-  BackendCatalogue d = f;
-  d.precision = "double";
-  d.make = [] { return orient_core_catalogue_double(); };
-  all.push_back(std::move(f));
-  all.push_back(std::move(d));
+  all.push_back(orient_core_backend_float());
+  all.push_back(orient_core_backend_double());
   for (BackendCatalogue& b : extra) all.push_back(std::move(b));
   return all;
 }

@@ -40,7 +40,7 @@ int run_report(const ReportOptions& o) {
     in.accuracy = load(o.accuracy, "accuracy");
     expect_schema(in.accuracy, o.accuracy, "orientcheck-accuracy/1");
     in.conformance = load(o.conformance, "conformance");
-    expect_schema(in.conformance, o.conformance, "orientcheck-conformance/2");
+    expect_schema(in.conformance, o.conformance, "orientcheck-conformance/3");
     in.bench = load(o.bench, "benchmark");
     if (!in.bench.is_object() || !in.bench.contains("benchmarks") || !in.bench["benchmarks"].is_array())
       throw std::runtime_error(o.bench + ": not a Google Benchmark JSON file (no \"benchmarks\" array)");

@@ -23,7 +23,7 @@ void add_report_command(CLI::App& app, int& exit_code);
 /// command line that produced it (what the report prints under the numbers taken from it).
 struct ReportInputs {
   nlohmann::ordered_json accuracy;     // orientcheck-accuracy/1 (accuracy/README.md)
-  nlohmann::ordered_json conformance;  // orientcheck-conformance/2 (reports/README.md)
+  nlohmann::ordered_json conformance;  // orientcheck-conformance/3 (reports/README.md)
   nlohmann::ordered_json bench;        // Google Benchmark JSON of orientcheck-bench (accuracy/bench/README.md)
   nlohmann::ordered_json fits;         // orientcheck-fits/1 (orientcheck-fit --json; accuracy/README.md)
   std::string accuracy_command, conformance_command, bench_command, fits_command;

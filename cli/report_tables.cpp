@@ -34,7 +34,7 @@
 namespace orientcheck::cli {
 namespace {
 /// The conformance findings the study ranks: defects for ordinary and near-singular inputs
-/// (schema orientcheck-conformance/2: "section" == "defect", with a rank), worst first.
+/// (schema orientcheck-conformance/3: "section" == "defect", with a rank), worst first.
 nlohmann::ordered_json ranked_defects(const nlohmann::ordered_json& findings) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   if (!findings.is_array()) return out;

@@ -30,6 +30,12 @@ add_executable(core_properties_test tests/core_properties_test.cpp)
 target_link_libraries(core_properties_test PRIVATE orientcheck_core_catalogues orientcheck_warnings GTest::gtest)
 gtest_discover_tests(core_properties_test PROPERTIES LABELS properties DISCOVERY_TIMEOUT 120)
 
+# The bad-input probes and orient's documented bad-input results.
+add_executable(bad_input_probes_test tests/bad_input_probes_test.cpp)
+target_link_libraries(bad_input_probes_test PRIVATE orientcheck_properties orientcheck_warnings GTest::gtest_main)
+target_compile_definitions(bad_input_probes_test PRIVATE ORIENTCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bad_input_probes_test PROPERTIES LABELS properties)
+
 # The catalogue listing (properties/README.md embeds `orientcheck-properties --markdown`).
 add_executable(orientcheck-properties tools/list_properties.cpp)
 target_link_libraries(orientcheck-properties PRIVATE orientcheck_core_catalogues orientcheck_warnings)
@@ -37,6 +43,13 @@ target_link_libraries(orientcheck-properties PRIVATE orientcheck_core_catalogues
 add_executable(properties_generators_test tests/generators_test.cpp)
 target_link_libraries(properties_generators_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest GTest::gtest_main)
 gtest_discover_tests(properties_generators_test PROPERTIES LABELS properties)
+
+# Every draw of a property is named: a broken backend is run through the whole catalogue and no
+# counterexample entry may be described by its C++ type. One TU instantiates the catalogue.
+add_executable(named_draws_test tests/named_draws_test.cpp)
+target_link_libraries(named_draws_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest_main)
+gtest_discover_tests(named_draws_test PROPERTIES LABELS properties)
+
 add_test(NAME properties_readme_is_current
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
           -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeTable.cmake)

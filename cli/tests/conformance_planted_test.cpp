@@ -127,6 +127,48 @@ TEST_F(PlantedDefects, ExtremeMagnitudeOnlyDefectIsApartAndNotRanked) {
   EXPECT_LT(last_defect, first_extreme);
 }
 
+/// The bad-input survey's lines for one function and input class.
+std::vector<json> survey(const json& report, const std::string& function, const std::string& input) {
+  std::vector<json> out;
+  for (const json& l : report["bad_input"])
+    if (l["function"] == function && l["input"] == input) out.push_back(l);
+  return out;
+}
+
+TEST_F(PlantedDefects, BrokenDocumentedBadInputResultIsADefect) {
+  const auto fs = findings("planted::normalize");
+  ASSERT_FALSE(fs.empty()) << "normalize breaks its documented zero-quaternion result unreported:\n" << markdown;
+  for (const json& f : fs) {
+    EXPECT_EQ(f["section"], "defect") << f.dump(1);
+    EXPECT_EQ(f["kind"], "garbage") << f.dump(1);
+    EXPECT_FALSE(f["rank"].is_null()) << f.dump(1);
+  }
+  const auto lines = survey(report, "normalize", "zero_quaternion");
+  ASSERT_EQ(lines.size(), 1u) << report["bad_input"].dump(1);
+  EXPECT_EQ(lines[0]["status"], "breaks its documentation");
+  EXPECT_EQ(lines[0]["documented"]["outcome"], "identity");
+  EXPECT_EQ(lines[0]["outcomes"]["zero"], lines[0]["variants"]);
+}
+
+TEST_F(PlantedDefects, UndocumentedSilentBadInputIsANoteNotAFinding) {
+  EXPECT_TRUE(findings("planted::to_matrix").empty()) << markdown;
+  const auto lines = survey(report, "to_matrix", "non_finite_quaternion");
+  ASSERT_EQ(lines.size(), 1u) << report["bad_input"].dump(1);
+  EXPECT_EQ(lines[0]["status"], "undocumented, silent");
+  EXPECT_EQ(lines[0]["outcomes"]["identity"], lines[0]["variants"]);
+  EXPECT_FALSE(lines[0].contains("documented"));
+  EXPECT_NE(markdown.find("Undocumented, silent"), std::string::npos);
+}
+
+TEST_F(PlantedDefects, ACrashOnBadInputIsReportedAndTheRunGoesOn) {
+  const auto lines = survey(report, "conjugate", "non_finite_quaternion");
+  ASSERT_EQ(lines.size(), 1u) << report["bad_input"].dump(1);
+  EXPECT_EQ(lines[0]["status"], "crashed or hung");
+  EXPECT_NE(lines[0]["failure"].get<std::string>().find("signal 11"), std::string::npos) << lines[0].dump(1);
+  // The probes after it ran: the survey has lines for functions probed later (from_axis_angle).
+  EXPECT_FALSE(survey(report, "from_axis_angle", "non_finite_scalar").empty());
+}
+
 TEST_F(PlantedDefects, CorrectFunctionsProduceNoFinding) {
   for (const char* fn : {"planted::multiply", "planted::rotate", "planted::to_matrix", "planted::from_matrix"})
     EXPECT_TRUE(findings(fn).empty()) << fn << " is orient's own code:\n" << markdown;

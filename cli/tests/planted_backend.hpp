@@ -13,8 +13,15 @@
 //    an error that is tiny for the small angles shrinking prefers and 0.01 rad near π.
 // 5. A defect of extreme magnitudes only: inverse(q) is conj(q) / |q|², computed naively, which
 //    is NaN or Inf when |q|² under- or overflows and correct to rounding otherwise.
+// 6. A documented bad-input result the library breaks: normalize documents the identity for
+//    the zero quaternion (DOCUMENTED-BAD-INPUT below) and returns the zero quaternion.
+// 7. An undocumented, silent bad-input behaviour (a note, not a finding): to_matrix of a
+//    quaternion with a NaN or Inf component returns the identity matrix.
+// 8. A crash on bad input: conjugate raises SIGSEGV for a NaN or Inf component; the survey runs
+//    each probe in a child process, so it is reported and the run goes on.
 #pragma once
 
+#include <csignal>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,14 +42,27 @@ struct PlantedBackend {
   static std::string version() { return "1.0"; }
 
   static Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) { return a * b; }
-  static Quat<T> conjugate(const Quat<T>& q) { return orient::conjugate(q); }
+  // (8) a crash for non-finite input.
+  static Quat<T> conjugate(const Quat<T>& q) {
+    if (!orient::isfinite(q)) std::raise(SIGSEGV);
+    return orient::conjugate(q);
+  }
+  // (6) DOCUMENTED-BAD-INPUT: normalize of the zero quaternion is the identity.
+  static Quat<T> normalize(const Quat<T>& q) {
+    if (q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0)) return q;  // planted: not the identity
+    return orient::normalized(q);
+  }
   // (5) naive inverse.
   static Quat<T> inverse(const Quat<T>& q) {
     const T n2 = T(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     return {T(q.w / n2), T(-q.x / n2), T(-q.y / n2), T(-q.z / n2)};
   }
   static Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& p) { return orient::rotate(q, p); }
-  static Mat3<T> to_matrix(const Quat<T>& q) { return orient::matrix_from_quat(q); }
+  // (7) the identity matrix for a non-finite quaternion, undocumented.
+  static Mat3<T> to_matrix(const Quat<T>& q) {
+    if (!orient::isfinite(q)) return Mat3<T>::identity();
+    return orient::matrix_from_quat(q);
+  }
   static Quat<T> from_matrix(const Mat3<T>& m) { return orient::quat_from_matrix(m); }
   // (4) the angle's error grows with the angle.
   static Quat<T> from_axis_angle(const Vec3<T>& axis, const T& angle) {
@@ -88,14 +108,18 @@ struct PlantedBackend {
 
   static std::map<std::string, std::string> library_functions() {
     return {{"multiply", "planted::multiply"},         {"conjugate", "planted::conjugate"},
-            {"inverse", "planted::inverse"},           {"rotate", "planted::rotate"},
+            {"inverse", "planted::inverse"},           {"normalize", "planted::normalize"},           {"rotate", "planted::rotate"},
             {"to_matrix", "planted::to_matrix"},       {"from_matrix", "planted::from_matrix"},
             {"from_axis_angle", "planted::from_axis_angle"}, {"to_axis_angle", "planted::to_axis_angle"},
             {"rotation_between", "planted::rotation_between"}};
   }
+  static std::vector<DeclaredBadInput> declared_bad_input() {
+    return {{"normalize", BadInput::zero_quaternion, BadInputOutcome::identity,
+             "cli/tests/planted_backend.hpp:50: DOCUMENTED-BAD-INPUT: normalize of the zero quaternion is the identity"}};
+  }
   static std::vector<DeclaredConvention> declared_conventions() {
     return {{"axis_angle.angle_range", "to_axis_angle returns the angle in [0, 2 pi)",
-             "cli/tests/planted_backend.hpp:51: DOCUMENTED-RANGE: to_axis_angle returns the angle in [0, 2*pi)"}};
+             "cli/tests/planted_backend.hpp:71: DOCUMENTED-RANGE: to_axis_angle returns the angle in [0, 2*pi)"}};
   }
 };
 

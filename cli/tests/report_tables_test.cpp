@@ -89,7 +89,7 @@ ReportInputs inputs(const std::string& out_dir) {
                     {"ns_per_interp", ns}});
   in.bench = {{"context", {{"orientcheck_cpu", "test cpu"}, {"num_cpus", 2}, {"library_build_type", "debug"}}},
               {"benchmarks", rows}};
-  in.conformance = {{"schema", "orientcheck-conformance/2"},
+  in.conformance = {{"schema", "orientcheck-conformance/3"},
                     {"provenance", {{"command", "build/bin/orientcheck conformance"}, {"seed", 1}, {"cases", 10}}},
                     {"libraries", json::array({{{"library", "eigen"}, {"library_version", "3.4.0"}, {"precision", "float"}}})},
                     {"results", json::array({{{"library", "eigen"}, {"precision", "float"}, {"status", "pass"}},

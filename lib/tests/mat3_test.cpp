@@ -89,7 +89,7 @@ TYPED_TEST(Mat3Test, GramSchmidtDegenerateInput) {
   EXPECT_FALSE(isfinite(orthonormalized(nan)));
   EXPECT_EQ(orthonormalized_checked(nan).error(), Error::non_finite);
   // Column 2 is replaced by c0 × c1, but a NaN or Inf there still propagates (found by the
-  // bad-input probe of orient's documented result, bad_input.non_finite_matrix[orthonormalize]).
+  // bad-input probe of orient's documented result, bad_input.documented.non_finite_matrix[orthonormalize]).
   for (int row = 0; row < 3; ++row)
     for (const T& bad : {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity()}) {
       Mat3<T> m = Mat3<T>::identity();

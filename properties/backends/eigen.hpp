@@ -219,7 +219,8 @@ struct Eigen3Backend {
   /// orient's: AngleAxis(q)'s angle "in the [0,pi] range" with a normalized axis (AngleAxis.h:164)
   /// and its (1, 0, 0) for the identity; inverse(), documented as "the multiplicative inverse"
   /// (Quaternion.h:713), not the conjugate (its zero result for a zero squaredNorm, "return an
-  /// invalid result to flag the error", Quaternion.h:728, is no convention of the list);
+  /// invalid result to flag the error", Quaternion.h:728, is no convention of the list: it is a
+  /// documented bad-input result, declared_bad_input() below);
   /// FromTwoVectors near antiparallel (an SVD axis orthogonal to both, Quaternion.h:645-652: a half
   /// turn about such an axis is what orient's contract accepts).
   static std::vector<DeclaredConvention> declared_conventions() {
@@ -231,6 +232,26 @@ struct Eigen3Backend {
              "unsupported EulerAngles(rotation) returns alpha and gamma in the closed [-pi, pi] (-pi allowed)",
              "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:168: Otherwise, alpha and gamma angles will be "
              "in the range [-PI, PI].<BR>"}};
+  }
+
+  /// What Eigen documents for bad input (backend.hpp, DeclaredBadInput), each with its header line
+  /// (relative to /usr/include). Considered and not declared: inverse() of a non-finite quaternion
+  /// (the "invalid result" branch is taken for a NaN squaredNorm but not for an infinite one, so
+  /// the statement covers only part of the class); toRotationMatrix of a non-unit quaternion
+  /// ("otherwise the result is undefined", Quaternion.h:588: no outcome); AngleAxis(angle, axis)
+  /// with an axis that is not normalized ("represents an invalid rotation", AngleAxis.h:76-77: no
+  /// outcome); AngleAxis(q)'s normalized axis (AngleAxis.h:164, said of a unit quaternion only).
+  static std::vector<DeclaredBadInput> declared_bad_input() {
+    return {// Quaternion::normalized() is Quaternion(coeffs().normalized()) (Quaternion.h:130-132, which
+            // refers to MatrixBase::normalized()): a zero quaternion comes back as its copy, zero.
+            {"normalize", BadInput::zero_quaternion, BadInputOutcome::zero,
+             "eigen3/Eigen/src/Core/Dot.h:115-116: If the input vector is too small (i.e., this->norm()==0), "
+             "then this function returns a copy of the input."},
+            // The intent comment of inverse()'s squaredNorm() == 0 branch; the invalid result it
+            // returns is the zero quaternion, on the next line.
+            {"inverse", BadInput::zero_quaternion, BadInputOutcome::zero,
+             "eigen3/Eigen/src/Geometry/Quaternion.h:728-729: return an invalid result to flag the error "
+             "return Quaternion<Scalar>(Coefficients::Zero());"}};
   }
 };
 

@@ -195,6 +195,24 @@ struct KdlBackend {
              "GetEulerZYX returns alfa (and gamma, the next line) in the closed [-pi, pi]: -pi is allowed",
              "kdl/frames.hpp:479: -PI <= alfa <= PI"}};
   }
+
+  /// What KDL documents for bad input (backend.hpp, DeclaredBadInput), with its header line
+  /// (relative to /usr/include). Considered and not declared: GetQuaternion's "\post the norm of
+  /// (x,y,z,w) is 1" (frames.hpp:422: a unit result is the identity or another finite value, not
+  /// one outcome, and it is no statement about a zero or non-finite matrix); Quaternion(x, y, z, w)'s
+  /// "the norm of (x,y,z,w) should be equal to 1" (frames.hpp:418, a precondition); GetRotAngle's
+  /// +/- Z axis "in the case of angle == 0" (frames.hpp:381-382, said of the identity rotation, not
+  /// of a zero quaternion); Vector::Normalize's (1, 0, 0) below eps (frames.hpp:234, a function the
+  /// adapter does not call itself).
+  static std::vector<DeclaredBadInput> declared_bad_input() {
+    // from_axis_angle is Rotation::Rot(axis, angle), then GetQuaternion: a zero axis is the
+    // documented identity matrix, whose quaternion is the identity. Measured: KDL 1.5.1 does not
+    // keep it (Rot(0, 0.75) is RotX(0.75), Vector::Normalize's (1, 0, 0)); the declaration stays so
+    // that its law reports the broken promise.
+    return {{"from_axis_angle", BadInput::zero_vector, BadInputOutcome::identity,
+             "kdl/frames.hpp:367-368: returns identity rotation matrix in the case that the norm of rotvec is to "
+             "small to be used."}};
+  }
 };
 
 // Interpolators. KDL::RotationalInterpolation_SingleAxis (rotational_interpolation_sa.hpp:56-79,

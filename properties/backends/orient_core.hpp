@@ -4,6 +4,7 @@
 // needed (orient's types are the catalogue's), so a failure here is a bug in lib/.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,85 @@ struct OrientCore {
     return orient::align_keyframe_signs(std::span<Quat<T>>(keys));
   }
   static constexpr bool checks_bad_input = true;
+
+  /// The lib/ function behind each capability (the conformance report names them).
+  static std::map<std::string, std::string> library_functions() {
+    return {{"multiply", "orient::operator*(Quat, Quat)"},
+            {"conjugate", "orient::conjugate"},
+            {"inverse", "orient::inverse"},
+            {"normalize", "orient::normalized"},
+            {"rotate", "orient::rotate"},
+            {"rotate_sandwich", "orient::rotate_sandwich"},
+            {"to_matrix", "orient::matrix_from_quat"},
+            {"from_matrix", "orient::quat_from_matrix"},
+            {"matrix_multiply", "orient::operator*(Mat3, Mat3)"},
+            {"matrix_apply", "orient::operator*(Mat3, Vec3)"},
+            {"from_axis_angle", "orient::quat_from_axis_angle"},
+            {"to_axis_angle", "orient::axis_angle_from_quat"},
+            {"from_rotation_vector", "orient::quat_from_rotation_vector"},
+            {"to_rotation_vector", "orient::rotation_vector_from_quat"},
+            {"rotation_between", "orient::rotation_between"},
+            {"nearest_rotation", "orient::nearest_rotation"},
+            {"orthonormalize", "orient::orthonormalized"},
+            {"transform_apply", "orient::apply(Transform, Vec3)"},
+            {"transform_compose", "orient::compose(Transform, Transform)"},
+            {"transform_inverse", "orient::inverse(Transform)"},
+            {"interpolate_matrices", "orient::interpolate_matrices"},
+            {"lerp_matrices", "orient::lerp_matrices"},
+            {"align_keyframe_signs", "orient::align_keyframe_signs"}};
+  }
+
+  /// lib/'s documented results for bad input, each from the doc comment of the function (paths
+  /// relative to the repository; core_properties_test checks every quote is on its line).
+  static std::vector<DeclaredBadInput> declared_bad_input() {
+    using BI = BadInput;
+    using O = BadInputOutcome;
+    std::vector<DeclaredBadInput> d = {
+        {"normalize", BI::zero_quaternion, O::identity,
+         "lib/include/orient/quat.hpp:97: the zero quaternion gives the identity"},
+        {"normalize", BI::non_finite_quaternion, O::non_finite,
+         "lib/include/orient/quat.hpp:98: gives a non-finite output (NaN in, NaN out)"},
+        {"inverse", BI::zero_quaternion, O::non_finite, "lib/include/orient/quat.hpp:110: no inverse; returns all-NaN"},
+        {"to_matrix", BI::zero_quaternion, O::non_finite,
+         "lib/include/orient/quat_matrix.hpp:20: q = 0 or non-finite q gives a matrix of NaN"},
+        {"to_matrix", BI::non_finite_quaternion, O::non_finite,
+         "lib/include/orient/quat_matrix.hpp:20: q = 0 or non-finite q gives a matrix of NaN"},
+        {"from_matrix", BI::non_finite_matrix, O::non_finite,
+         "lib/include/orient/quat_matrix.hpp:49: Non-finite input gives NaN."},
+        {"from_axis_angle", BI::zero_vector, O::identity, "lib/include/orient/axis_angle.hpp:29: axis gives the identity"},
+        {"from_axis_angle", BI::non_finite_vector, O::non_finite,
+         "lib/include/orient/axis_angle.hpp:30: a non-finite axis or angle gives NaN"},
+        {"from_axis_angle", BI::non_finite_scalar, O::non_finite,
+         "lib/include/orient/axis_angle.hpp:30: a non-finite axis or angle gives NaN"},
+        {"to_axis_angle", BI::zero_quaternion, O::identity,
+         "lib/include/orient/axis_angle.hpp:60: q = 0 gives the identity's axis–angle"},
+        {"to_axis_angle", BI::non_finite_quaternion, O::non_finite,
+         "lib/include/orient/axis_angle.hpp:60: non-finite q gives NaN"},
+        {"from_rotation_vector", BI::non_finite_vector, O::non_finite,
+         "lib/include/orient/axis_angle.hpp:85: Non-finite r gives NaN."},
+        {"rotation_between", BI::zero_vector, O::identity,
+         "lib/include/orient/two_vectors.hpp:28: a zero v1 or v2 gives the identity"},
+        {"rotation_between", BI::non_finite_vector, O::non_finite,
+         "lib/include/orient/two_vectors.hpp:28: non-finite input gives NaN"},
+        {"nearest_rotation", BI::non_finite_matrix, O::non_finite,
+         "lib/include/orient/nearest_rotation.hpp:109: Non-finite input gives NaN."},
+        {"orthonormalize", BI::non_finite_matrix, O::non_finite,
+         "lib/include/orient/mat3.hpp:141: input gives a non-finite output"},
+        {"interpolate[slerp]", BI::non_finite_scalar, O::non_finite,
+         "lib/include/orient/interpolate.hpp:198-199: NaN input or t gives a NaN result."},
+        {"interpolate[slerp]", BI::non_finite_quaternion, O::non_finite,
+         "lib/include/orient/interpolate.hpp:198-199: NaN input or t gives a NaN result."},
+    };
+    for (const EulerSequence& s : orient::all_euler_sequences) {
+      const std::string n(orient::name(s));
+      d.push_back({"euler.to_quat[" + n + "]", BI::non_finite_scalar, O::non_finite,
+                   "lib/include/orient/euler.hpp:315: a non-finite angle gives an all-NaN quaternion."});
+      for (const BI in : {BI::zero_quaternion, BI::non_finite_quaternion})
+        d.push_back({"euler.from_quat[" + n + "]", in, O::non_finite,
+                     "lib/include/orient/euler.hpp:383: q = 0 or a non-finite q gives NaN angles"});
+    }
+    return d;
+  }
 
   static std::vector<EulerConvention<T>> euler_conventions() {
     std::vector<EulerConvention<T>> out;

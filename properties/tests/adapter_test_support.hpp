@@ -20,6 +20,7 @@
 #include <orient/quat_matrix.hpp>
 
 #include "orientcheck/backend.hpp"
+#include "orientcheck/bad_input_probes.hpp"
 
 namespace orientcheck::adapter_test {
 
@@ -106,41 +107,70 @@ inline std::string doc_text(std::string line) {
 }
 }  // namespace detail
 
+/// Evidence "path:line: quoted text" (or "path:first-last: ..." for a quote over several lines):
+/// the quoted text must be found, verbatim, on that line of the file (several lines: their text,
+/// comment leaders removed, joined by single blanks). The path is relative to `root` unless
+/// absolute (root "/usr/include/" for a library's installed headers).
+inline void expect_quoted(const std::string& evidence, const std::string& root = "/usr/include/") {
+  ASSERT_FALSE(evidence.empty());
+  // "path:L: text" or "path:L1-L2: text"; the path itself has no ':'.
+  const std::size_t c1 = evidence.find(':');
+  ASSERT_NE(c1, std::string::npos) << evidence;
+  const std::size_t c2 = evidence.find(": ", c1 + 1);
+  ASSERT_NE(c2, std::string::npos) << evidence;
+  const std::string path = evidence.substr(0, c1);
+  const std::string lines = evidence.substr(c1 + 1, c2 - c1 - 1);
+  const std::string quote = evidence.substr(c2 + 2);
+  ASSERT_FALSE(quote.empty()) << evidence;
+  const std::size_t dash = lines.find('-');
+  const int first = std::stoi(lines.substr(0, dash));
+  const int last = dash == std::string::npos ? first : std::stoi(lines.substr(dash + 1));
+  ASSERT_GE(last, first) << evidence;
+  std::ifstream in(path.front() == '/' ? path : root + path);
+  ASSERT_TRUE(in.good()) << "cannot open " << path;
+  std::string text, joined;
+  for (int i = 1; i <= last && std::getline(in, text); ++i) {
+    if (i < first) continue;
+    if (first == last) joined = text;  // one line: the quote is a verbatim part of it
+    else joined += (joined.empty() ? "" : " ") + detail::doc_text(text);
+  }
+  EXPECT_NE(joined.find(quote), std::string::npos) << path << ":" << lines << " reads \"" << joined << "\", not \""
+                                                    << quote << "\"";
+}
+
 /// Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
-/// evidence "path:line: quoted text" (or "path:first-last: ..." for a quote over several lines),
-/// the path relative to /usr/include unless absolute; the quoted text must be found, verbatim, on
-/// that line of the installed file (several lines: their text, comment leaders removed, joined by
-/// single blanks).
+/// evidence quoted from the library's installed headers (expect_quoted).
 inline void expect_declared_conventions_well_formed(const std::vector<DeclaredConvention>& declared) {
   const std::set<std::string> keys = declared_convention_keys();
   for (const DeclaredConvention& d : declared) {
     SCOPED_TRACE("declared convention " + d.key);
     EXPECT_EQ(keys.count(d.key), 1U) << "unknown key " << d.key;
     EXPECT_FALSE(d.statement.empty());
-    ASSERT_FALSE(d.evidence.empty());
-    // "path:L: text" or "path:L1-L2: text"; the path itself has no ':'.
-    const std::size_t c1 = d.evidence.find(':');
-    ASSERT_NE(c1, std::string::npos) << d.evidence;
-    const std::size_t c2 = d.evidence.find(": ", c1 + 1);
-    ASSERT_NE(c2, std::string::npos) << d.evidence;
-    const std::string path = d.evidence.substr(0, c1);
-    const std::string lines = d.evidence.substr(c1 + 1, c2 - c1 - 1);
-    const std::string quote = d.evidence.substr(c2 + 2);
-    ASSERT_FALSE(quote.empty()) << d.evidence;
-    const std::size_t dash = lines.find('-');
-    const int first = std::stoi(lines.substr(0, dash));
-    const int last = dash == std::string::npos ? first : std::stoi(lines.substr(dash + 1));
-    ASSERT_GE(last, first) << d.evidence;
-    std::ifstream in(path.front() == '/' ? path : "/usr/include/" + path);
-    ASSERT_TRUE(in.good()) << "cannot open " << path;
-    std::string text, joined;
-    for (int i = 1; i <= last && std::getline(in, text); ++i) {
-      if (i < first) continue;
-      if (first == last) joined = text;  // one line: the quote is a verbatim part of it
-      else joined += (joined.empty() ? "" : " ") + detail::doc_text(text);
-    }
-    EXPECT_NE(joined.find(quote), std::string::npos) << path << ":" << lines << " reads \"" << joined
-                                                      << "\", not \"" << quote << "\"";
+    expect_quoted(d.evidence);
+  }
+}
+
+/// Each documented bad-input result of B (backend.hpp, DeclaredBadInput) is quoted (expect_quoted),
+/// names a function and input class B has a probe for (bad_input_probes.hpp; otherwise its law is
+/// n/a) and is declared once. With `must_hold` (orient's own core), every variant of the class
+/// also gives the documented outcome in the survey; for a third-party library a broken
+/// documented result is a conformance finding (its law fails), not an adapter error.
+template <class B>
+void expect_declared_bad_input_well_formed(const std::string& root = "/usr/include/", bool must_hold = false) {
+  using T = typename B::scalar;
+  const std::vector<BadInputProbe<T>> probes = bad_input_probes<B>();
+  std::set<std::pair<std::string, int>> seen;
+  for (const DeclaredBadInput& d : B::declared_bad_input()) {
+    SCOPED_TRACE("declared bad input " + d.function + " / " + to_string(d.input));
+    EXPECT_TRUE(seen.insert({d.function, static_cast<int>(d.input)}).second) << "declared twice";
+    expect_quoted(d.evidence, root);
+    std::size_t i = 0;
+    while (i < probes.size() && !(probes[i].function == d.function && probes[i].input == d.input)) ++i;
+    ASSERT_LT(i, probes.size()) << "no probe for this function and input class";
+    if (!must_hold) continue;
+    const BadInputSurveyRow row = survey_probe<B>(i);
+    for (const BadInputObservation& o : row.observations)
+      EXPECT_EQ(to_string(o.outcome), std::string(to_string(d.outcome))) << d.function << "(" << o.input << ") = " << o.result;
   }
 }
 

@@ -216,4 +216,10 @@ TYPED_TEST(EigenAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
 }
 
+// Each documented bad-input result (backend.hpp, DeclaredBadInput) quotes its header line and has a
+// probe. Whether Eigen keeps it is the catalogue's law, not this test's.
+TYPED_TEST(EigenAdapter, DeclaredBadInputIsQuotedAndProbed) {
+  orientcheck::adapter_test::expect_declared_bad_input_well_formed<orientcheck::backends::Eigen3Backend<TypeParam>>();
+}
+
 }  // namespace

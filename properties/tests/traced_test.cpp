@@ -17,7 +17,7 @@
 
 namespace {
 
-using orientcheck::current_trace;
+using orientcheck::Trace;
 using orientcheck::ErrorKind;
 using orientcheck::EulerAngles;
 using orientcheck::Quat;
@@ -67,19 +67,13 @@ struct Toy {
   }
 };
 
-/// Switch tracing on for one scope.
+/// A recorder, switched on, and the traced backend that records into it.
 struct Tracing {
-  Tracing() {
-    current_trace().entries.clear();
-    current_trace().enabled = true;
-  }
-  ~Tracing() {
-    current_trace().enabled = false;
-    current_trace().entries.clear();
-  }
+  Trace trace{true, {}};
+  Traced<Toy> tb{&trace};
   const orientcheck::TraceEntry& only() const {
-    EXPECT_EQ(current_trace().entries.size(), 1u);
-    return current_trace().entries.back();
+    EXPECT_EQ(trace.entries.size(), 1u);
+    return trace.entries.back();
   }
 };
 
@@ -98,15 +92,16 @@ TEST(Traced, HasExactlyTheWrappedCapabilities) {
 }
 
 TEST(Traced, RecordsNothingWhenOff) {
-  current_trace().entries.clear();
+  Trace off;  // a recorder that is not enabled, and a backend with none at all
   const Quat<double> q{2, 0, 0, 0};
-  EXPECT_EQ(Traced<Toy>::inverse(q).w, 2.0);  // the library's answer, unchanged
-  EXPECT_TRUE(current_trace().entries.empty());
+  EXPECT_EQ(Traced<Toy>(&off).inverse(q).w, 2.0);  // the library's answer, unchanged
+  EXPECT_EQ(Traced<Toy>().inverse(q).w, 2.0);
+  EXPECT_TRUE(off.entries.empty());
 }
 
 TEST(Traced, WrongInverseOfNonUnitQuaternionIsGarbage) {
   Tracing on;
-  Traced<Toy>::inverse(Quat<double>{2, 0, 0, 0});  // wants 1/2, gets 2: relative error 3
+  on.tb.inverse(Quat<double>{2, 0, 0, 0});  // wants 1/2, gets 2: relative error 3
   const auto& e = on.only();
   EXPECT_EQ(e.capability, "inverse");
   EXPECT_EQ(e.kind, ErrorKind::garbage);
@@ -116,7 +111,7 @@ TEST(Traced, WrongInverseOfNonUnitQuaternionIsGarbage) {
 
 TEST(Traced, InverseOfUnitQuaternionAgrees) {
   Tracing on;
-  Traced<Toy>::inverse(orient::normalized(Quat<double>{1, 2, 3, 4}));
+  on.tb.inverse(orient::normalized(Quat<double>{1, 2, 3, 4}));
   EXPECT_EQ(on.only().kind, ErrorKind::agrees);
   EXPECT_LE(on.only().error_eps, orientcheck::agrees_ulps);
 }
@@ -124,20 +119,20 @@ TEST(Traced, InverseOfUnitQuaternionAgrees) {
 TEST(Traced, PassiveRotationIsWrongRotation) {
   Tracing on;
   const Quat<double> q = orient::quat_from_axis_angle(Vec3<double>{0, 0, 1}, 0.5);
-  Traced<Toy>::rotate(q, Vec3<double>{1, 0, 0});
+  on.tb.rotate(q, Vec3<double>{1, 0, 0});
   EXPECT_EQ(on.only().kind, ErrorKind::wrong_rotation);
   EXPECT_NEAR(on.only().error, 2 * std::sin(0.5), 1e-12);  // |R(0.5)x − R(−0.5)x| = 2 sin 0.5
 }
 
 TEST(Traced, NaNIsNotFinite) {
   Tracing on;
-  Traced<Toy>::normalize(Quat<double>{1e-200, 0, 0, 0});  // sqrt(1e-400) underflows to 0: 0/0
+  on.tb.normalize(Quat<double>{1e-200, 0, 0, 0});  // sqrt(1e-400) underflows to 0: 0/0
   EXPECT_EQ(on.only().kind, ErrorKind::not_finite);
 }
 
 TEST(Traced, RightRotationOutsideClaimedRangesIsWrongBranch) {
   Tracing on;
-  const auto cs = Traced<Toy>::euler_conventions();
+  const auto cs = on.tb.euler_conventions();
   cs[0].from_quat(orient::normalized(Quat<double>{0.9, 0.1, -0.3, 0.2}));
   const auto& e = on.only();
   EXPECT_EQ(e.kind, ErrorKind::wrong_branch);
@@ -147,7 +142,7 @@ TEST(Traced, RightRotationOutsideClaimedRangesIsWrongBranch) {
 
 TEST(Traced, NlerpClaimingSlerpLosesAccuracyAgainstExactSlerp) {
   Tracing on;
-  const auto ms = Traced<Toy>::interpolators();
+  const auto ms = on.tb.interpolators();
   const Quat<double> p = Quat<double>::identity();
   const Quat<double> q = orient::quat_from_axis_angle(Vec3<double>{0, 0, 1}, 2.0);
   ms[0].fn(p, q, 0.25);
@@ -173,16 +168,13 @@ TEST(Traced, ReplayOfAFailedLawAttributesThePlantedDefect) {
   const orientcheck::Outcome o = orientcheck::run(*law, "toy/inverse.non_unit_right", params);
   ASSERT_EQ(o.status, orientcheck::Status::fail);
   ASSERT_TRUE(o.shrunk_case.has_value());
-  current_trace().enabled = true;
-  const orientcheck::Outcome again = orientcheck::replay(
-      *law, "toy/inverse.non_unit_right", *o.shrunk_case, [] { current_trace().entries.clear(); }, params);
-  current_trace().enabled = false;
+  Trace recorder;
+  const orientcheck::Outcome again = orientcheck::replay(*law, "toy/inverse.non_unit_right", *o.shrunk_case, recorder, params);
   EXPECT_EQ(again.status, orientcheck::Status::fail);
   bool found = false;
-  for (const auto& e : current_trace().entries)
+  for (const auto& e : recorder.entries)
     if (e.capability == "inverse" && e.kind == ErrorKind::garbage) found = true;
   EXPECT_TRUE(found);
-  current_trace().entries.clear();
 }
 
 }  // namespace

@@ -17,14 +17,14 @@ namespace {
 orientcheck::Registry partial_catalogue() {
   orientcheck::Registry r;
   r.add("partial.checks_something", "x + 0 = x for an integer x", "exact: integer arithmetic", "operator+", [] {
-    const int x = *rc::gen::inRange(-1000, 1000);
+    const int x = *rc::gen::inRange(-1000, 1000).as("x");
     RC_ASSERT(x + 0 == x);
   });
   r.not_applicable("partial.needs_frobnicate", "frobnicate(q) = q", "exact", "backend has no frobnicate");
   r.add("partial.nothing_to_check", "every convention the backend lists round-trips", "exact", "conventions",
         [] { RC_TAG("backend lists no convention: nothing to check"); });
   r.add("partial.sometimes_nothing_to_check", "when flagged, k > 0", "exact", "flag", [] {
-    const int k = *rc::gen::inRange(0, 4);
+    const int k = *rc::gen::inRange(0, 4).as("k");
     if (k == 0) {
       RC_TAG("not flagged: no choice to check");
       return;
@@ -34,7 +34,7 @@ orientcheck::Registry partial_catalogue() {
   });
   r.add("partial.planted_failure", "2 x = x for an integer x in [1, 100) (false: a planted failure)",
         "exact: PLANTED-TOLERANCE-REASON, integers are exact", "operator*", [] {
-          const int x = *rc::gen::inRange(1, 100);
+          const int x = *rc::gen::inRange(1, 100).as("x");
           RC_ASSERT(2 * x == x);
         });
   return r;

@@ -11,6 +11,9 @@
 //   static constexpr std::string_view name;    "orient", "eigen", ...
 //   static std::string version();              the library's version
 //
+// The members may be static (a plain adapter) or not (Traced<B>, which records into its Trace):
+// the catalogue calls them on an object, bk.multiply(a, b).
+//
 // Optional (capabilities). A backend that does not define a member lacks that capability, and
 // every property that needs it is reported n/a for the backend, never silently skipped:
 //   multiply(Quat a, Quat b) -> Quat             Hamilton product a·b (b applied first)
@@ -31,6 +34,10 @@
 //   align_keyframe_signs(std::vector<Quat>&) -> size_t  flip keys to the hemisphere of their predecessor
 //   euler_conventions() -> std::vector<EulerConvention<T>>   the sequences the library has
 //   interpolators() -> std::vector<Interpolator<T>>          the library's interpolation methods
+//   declared_bad_input() -> std::vector<DeclaredBadInput>
+//                                               what the library documents for bad input (NaN,
+//                                               Inf, zero quaternions, axes and vectors), each
+//                                               with its quoted line (below): each becomes a law.
 //   checks_bad_input = true                     the backend implements orient's documented
 //                                               bad-input behaviour (only orient's core does)
 //   library_functions() -> std::map<std::string, std::string>
@@ -93,6 +100,41 @@ struct DeclaredConvention {
   std::string evidence;   // "Eigen/src/Geometry/AngleAxis.h:52: ... the angle is in [0, pi]"
 };
 
+/// A class of bad input (lib/README.md, "Bad input"): what the bad-input probes
+/// (bad_input_probes.hpp) feed a library function.
+enum class BadInput {
+  zero_quaternion,        // (±0, ±0, ±0, ±0)
+  non_finite_quaternion,  // one component NaN, +Inf or −Inf (or all NaN), the others a rotation's
+  zero_vector,            // (±0, ±0, ±0), as a vector, an axis or a rotation vector
+  non_finite_vector,      // one component NaN, +Inf or −Inf
+  non_finite_scalar,      // an angle or interpolation parameter that is NaN, +Inf or −Inf
+  zero_matrix,            // every entry ±0
+  non_finite_matrix,      // one entry NaN, +Inf or −Inf, the others a rotation matrix's
+};
+
+/// What a function returned for a bad input, in the terms a library documents.
+enum class BadInputOutcome {
+  non_finite,  // some component NaN or ±Inf
+  zero,        // every component 0 (a zero quaternion, vector or matrix; an axis–angle of zero axis and angle)
+  identity,    // the identity rotation (±(1, 0, 0, 0), the identity matrix, angle 0 with a finite axis)
+  finite,      // any other finite value
+};
+
+/// A library's documented result for one function and one class of bad input, declared by its
+/// adapter with the quoted line of the library's header or documentation (as DeclaredConvention).
+/// The catalogue turns each declaration into a law, `bad_input.documented.<input>[<function>]`, that holds
+/// the library to what it documents; a function's behaviour for bad input that no declaration
+/// covers is surveyed and listed in the conformance report as a note, not judged.
+/// `function` is a capability of this header ("normalize", "inverse", "from_axis_angle", ...),
+/// or "interpolate[<method>]" / "euler.to_quat[<orient convention name>]" /
+/// "euler.from_quat[<orient convention name>]".
+struct DeclaredBadInput {
+  std::string function;
+  BadInput input;
+  BadInputOutcome outcome;
+  std::string evidence;  // "path:line: quoted text", as DeclaredConvention::evidence
+};
+
 /// One Euler-angle convention as a library provides it, mapped onto orient's EulerSequence.
 template <class T>
 struct EulerConvention {
@@ -139,32 +181,33 @@ struct Interpolator {
 
 // ---- capability detection ------------------------------------------------------------------
 // clang-format off
-template <class B> concept HasMultiply = requires(Quat<typename B::scalar> q) { B::multiply(q, q); };
-template <class B> concept HasConjugate = requires(Quat<typename B::scalar> q) { B::conjugate(q); };
-template <class B> concept HasInverse = requires(Quat<typename B::scalar> q) { B::inverse(q); };
-template <class B> concept HasNormalize = requires(Quat<typename B::scalar> q) { B::normalize(q); };
-template <class B> concept HasRotate = requires(Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { B::rotate(q, v); };
-template <class B> concept HasRotateSandwich = requires(Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { B::rotate_sandwich(q, v); };
-template <class B> concept HasToMatrix = requires(Quat<typename B::scalar> q) { B::to_matrix(q); };
-template <class B> concept HasFromMatrix = requires(Mat3<typename B::scalar> m) { B::from_matrix(m); };
-template <class B> concept HasMatrixMultiply = requires(Mat3<typename B::scalar> m) { B::matrix_multiply(m, m); };
-template <class B> concept HasMatrixApply = requires(Mat3<typename B::scalar> m, Vec3<typename B::scalar> v) { B::matrix_apply(m, v); };
-template <class B> concept HasFromAxisAngle = requires(Vec3<typename B::scalar> v, typename B::scalar a) { B::from_axis_angle(v, a); };
-template <class B> concept HasToAxisAngle = requires(Quat<typename B::scalar> q) { B::to_axis_angle(q); };
-template <class B> concept HasFromRotationVector = requires(Vec3<typename B::scalar> v) { B::from_rotation_vector(v); };
-template <class B> concept HasToRotationVector = requires(Quat<typename B::scalar> q) { B::to_rotation_vector(q); };
-template <class B> concept HasRotationBetween = requires(Vec3<typename B::scalar> v) { B::rotation_between(v, v); };
-template <class B> concept HasNearestRotation = requires(Mat3<typename B::scalar> m) { B::nearest_rotation(m); };
-template <class B> concept HasOrthonormalize = requires(Mat3<typename B::scalar> m) { B::orthonormalize(m); };
-template <class B> concept HasTransforms = requires(Transform<typename B::scalar> a, Vec3<typename B::scalar> p) {
-  B::transform_apply(a, p); B::transform_compose(a, a); B::transform_inverse(a); };
-template <class B> concept HasMatrixInterpolation = requires(Mat3<typename B::scalar> m, typename B::scalar t) { B::interpolate_matrices(m, m, t); };
-template <class B> concept HasMatrixLerp = requires(Mat3<typename B::scalar> m, typename B::scalar t) { B::lerp_matrices(m, m, t); };
-template <class B> concept HasKeyframeAlignment = requires(std::vector<Quat<typename B::scalar>>& v) { B::align_keyframe_signs(v); };
-template <class B> concept HasEuler = requires { B::euler_conventions(); };
-template <class B> concept HasInterpolators = requires { B::interpolators(); };
+template <class B> concept HasMultiply = requires(const B& b, Quat<typename B::scalar> q) { b.multiply(q, q); };
+template <class B> concept HasConjugate = requires(const B& b, Quat<typename B::scalar> q) { b.conjugate(q); };
+template <class B> concept HasInverse = requires(const B& b, Quat<typename B::scalar> q) { b.inverse(q); };
+template <class B> concept HasNormalize = requires(const B& b, Quat<typename B::scalar> q) { b.normalize(q); };
+template <class B> concept HasRotate = requires(const B& b, Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { b.rotate(q, v); };
+template <class B> concept HasRotateSandwich = requires(const B& b, Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { b.rotate_sandwich(q, v); };
+template <class B> concept HasToMatrix = requires(const B& b, Quat<typename B::scalar> q) { b.to_matrix(q); };
+template <class B> concept HasFromMatrix = requires(const B& b, Mat3<typename B::scalar> m) { b.from_matrix(m); };
+template <class B> concept HasMatrixMultiply = requires(const B& b, Mat3<typename B::scalar> m) { b.matrix_multiply(m, m); };
+template <class B> concept HasMatrixApply = requires(const B& b, Mat3<typename B::scalar> m, Vec3<typename B::scalar> v) { b.matrix_apply(m, v); };
+template <class B> concept HasFromAxisAngle = requires(const B& b, Vec3<typename B::scalar> v, typename B::scalar a) { b.from_axis_angle(v, a); };
+template <class B> concept HasToAxisAngle = requires(const B& b, Quat<typename B::scalar> q) { b.to_axis_angle(q); };
+template <class B> concept HasFromRotationVector = requires(const B& b, Vec3<typename B::scalar> v) { b.from_rotation_vector(v); };
+template <class B> concept HasToRotationVector = requires(const B& b, Quat<typename B::scalar> q) { b.to_rotation_vector(q); };
+template <class B> concept HasRotationBetween = requires(const B& b, Vec3<typename B::scalar> v) { b.rotation_between(v, v); };
+template <class B> concept HasNearestRotation = requires(const B& b, Mat3<typename B::scalar> m) { b.nearest_rotation(m); };
+template <class B> concept HasOrthonormalize = requires(const B& b, Mat3<typename B::scalar> m) { b.orthonormalize(m); };
+template <class B> concept HasTransforms = requires(const B& b, Transform<typename B::scalar> a, Vec3<typename B::scalar> p) {
+  b.transform_apply(a, p); b.transform_compose(a, a); b.transform_inverse(a); };
+template <class B> concept HasMatrixInterpolation = requires(const B& b, Mat3<typename B::scalar> m, typename B::scalar t) { b.interpolate_matrices(m, m, t); };
+template <class B> concept HasMatrixLerp = requires(const B& b, Mat3<typename B::scalar> m, typename B::scalar t) { b.lerp_matrices(m, m, t); };
+template <class B> concept HasKeyframeAlignment = requires(const B& b, std::vector<Quat<typename B::scalar>>& v) { b.align_keyframe_signs(v); };
+template <class B> concept HasEuler = requires(const B& b) { b.euler_conventions(); };
+template <class B> concept HasInterpolators = requires(const B& b) { b.interpolators(); };
 template <class B> concept HasLibraryFunctions = requires { { B::library_functions() } -> std::convertible_to<std::map<std::string, std::string>>; };
 template <class B> concept HasDeclaredConventions = requires { { B::declared_conventions() } -> std::convertible_to<std::vector<DeclaredConvention>>; };
+template <class B> concept HasDeclaredBadInput = requires { { B::declared_bad_input() } -> std::convertible_to<std::vector<DeclaredBadInput>>; };
 template <class B> concept ChecksBadInput = requires { requires B::checks_bad_input; };
 // clang-format on
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "backend.hpp"
+#include "bad_input_probes.hpp"
 #include "registry.hpp"
 
 namespace orientcheck {
@@ -26,6 +27,13 @@ struct BackendCatalogue {
   std::map<std::string, std::string> library_functions;  // capability → library function(s)
   std::function<Registry()> make;  // the whole catalogue for this backend
   std::vector<DeclaredConvention> declared_conventions;  // B::declared_conventions(), if any
+  std::vector<DeclaredBadInput> declared_bad_input;      // B::declared_bad_input(), if any
+  /// The bad-input survey (bad_input_probes.hpp): how many probes the backend has, and probe
+  /// i's row. The conformance command runs each probe in a child process, so that a library
+  /// that crashes or hangs on bad input is reported instead of taking the run down.
+  std::function<std::size_t()> bad_input_probe_count;
+  std::function<BadInputSurveyRow(std::size_t)> bad_input_probe;
+  std::function<BadInputSurveyRow(std::size_t)> bad_input_probe_header;  // the probe's function and input only
   /// The library's interpolation methods in its scalar type (one of the two is set when the
   /// library has interpolators): the accuracy engine measures them like orient's own.
   std::function<std::vector<Interpolator<float>>()> float_interpolators;

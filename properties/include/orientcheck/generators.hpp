@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -48,11 +49,14 @@ rc::Gen<I> uniform_int(I lo, I hi) {
 }
 
 /// Draw a scalar from g inside a property, so that a counterexample shows it exactly (a hex
-/// float) instead of RapidCheck's 6 significant digits: use gen::draw(gen::unit_real<T>())
-/// where a bare *gen::unit_real<T>() would do.
+/// float) instead of RapidCheck's 6 significant digits, under `name`: use
+/// gen::draw(gen::unit_real<T>(), "t") where a bare *gen::unit_real<T>() would do. The name is
+/// the counterexample entry's description; without it RapidCheck would print the type
+/// ("orientcheck::Exact<float> = ..."), and the map loses any name g had. Every other draw in a
+/// property is named with Gen::as (*gen::rotation<T>().as("q")) for the same reason.
 template <class T>
-T draw(const rc::Gen<T>& g) {
-  return (*rc::gen::map(g, [](T v) { return Exact<T>{v}; })).value;
+T draw(const rc::Gen<T>& g, const std::string& name) {
+  return (*rc::gen::map(g, [](T v) { return Exact<T>{v}; }).as(name)).value;
 }
 
 /// The value k ulps (of T at x) away from x: k > 0 up, k < 0 down. Exact for built-in types

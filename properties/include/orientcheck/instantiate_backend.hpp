@@ -21,6 +21,10 @@ BackendCatalogue make_backend_catalogue() {
   // case is replayed (traced.hpp); untraced, exactly B.
   c.make = [] { return catalogue<Traced<B>>(); };
   if constexpr (HasDeclaredConventions<B>) c.declared_conventions = B::declared_conventions();
+  if constexpr (HasDeclaredBadInput<B>) c.declared_bad_input = B::declared_bad_input();
+  c.bad_input_probe_count = [] { return bad_input_probes<B>().size(); };
+  c.bad_input_probe = [](std::size_t i) { return survey_probe<B>(i); };
+  c.bad_input_probe_header = [](std::size_t i) { return survey_probe_header<B>(i); };
   if constexpr (HasInterpolators<B>) {
     using T = typename B::scalar;
     if constexpr (std::is_same_v<T, float>) c.float_interpolators = [] { return B::interpolators(); };

@@ -24,11 +24,15 @@ std::string reproduceMapToString(const std::unordered_map<std::string, Reproduce
 
 namespace orientcheck {
 
+struct Trace;  // traced.hpp: where a property's backend records its calls (nullptr: nowhere)
+
 struct Property {
   std::string id;         // "<group>.<law>[<method>]", unique within a backend
   std::string law;        // the law in words
   std::string tolerance;  // the tolerance and its reason
-  std::function<void()> body;  // empty when not applicable
+  /// The RapidCheck body, given the recorder its backend records into (nullptr: none). Empty
+  /// when not applicable.
+  std::function<void(Trace*)> body;
   std::string not_applicable;  // why, when body is empty ("backend has no rotation_between")
   std::string functions;       // the backend functions the law exercises (for reports)
   bool expected_to_fail = false;  // a known-defective method kept to show the suite catches it
@@ -39,10 +43,16 @@ struct Property {
 class Registry {
  public:
   /// Add a law. Id must be unique.
-  void add(std::string id, std::string law, std::string tolerance, std::string functions, std::function<void()> body,
-           bool expected_to_fail = false) {
+  void add(std::string id, std::string law, std::string tolerance, std::string functions,
+           std::function<void(Trace*)> body, bool expected_to_fail = false) {
     properties_.push_back(
         {std::move(id), std::move(law), std::move(tolerance), std::move(body), {}, std::move(functions), expected_to_fail});
+  }
+  /// Add a law whose body records nothing (a backend without tracing).
+  void add(std::string id, std::string law, std::string tolerance, std::string functions, std::function<void()> body,
+           bool expected_to_fail = false) {
+    add(std::move(id), std::move(law), std::move(tolerance), std::move(functions),
+        std::function<void(Trace*)>([body = std::move(body)](Trace*) { body(); }), expected_to_fail);
   }
   /// Add a law the backend cannot run, with the reason (reported as n/a).
   void not_applicable(std::string id, std::string law, std::string tolerance, std::string why) {
@@ -111,7 +121,9 @@ inline Outcome run(const Property& p, const std::string& test_id, const rc::deta
   meta.id = test_id;
   meta.description = p.id;
   QuietListener quiet;
-  const rc::detail::TestResult result = rc::detail::checkProperty(rc::detail::toProperty(p.body), meta, params, quiet,
+  const auto body = p.body;
+  const std::function<void()> untraced = [body] { body(nullptr); };
+  const rc::detail::TestResult result = rc::detail::checkProperty(rc::detail::toProperty(untraced), meta, params, quiet,
                                                                   rc::detail::configuration().reproduce);
   if (result.is<rc::detail::SuccessResult>()) {
     const auto& s = result.get<rc::detail::SuccessResult>();
@@ -138,11 +150,14 @@ inline Outcome run(const Property& p, const std::string& test_id, const rc::deta
   return out;
 }
 
-/// Run a failed property's shrunk case once more (and only it), e.g. with tracing switched on.
-/// `before_case` is called before every evaluation of the body (RapidCheck may evaluate the
-/// body more than once while it replays the shrink path).
-inline Outcome replay(const Property& p, const std::string& test_id, const rc::detail::Reproduce& shrunk_case,
-                      const std::function<void()>& before_case, const rc::detail::TestParams& params = run_params()) {
+/// Run a failed property's shrunk case once more (and only it), its backend recording every call
+/// into `recorder` (enabled for the replay; cleared before every evaluation of the body, since
+/// RapidCheck may evaluate it more than once while it replays the shrink path, so that what is
+/// left is the failing evaluation's calls).
+/// (traced.hpp has the overload that takes the recorder and does this.)
+inline Outcome replay_with(const Property& p, const std::string& test_id, const rc::detail::Reproduce& shrunk_case,
+                           const std::function<void()>& before_case, Trace* recorder,
+                           const rc::detail::TestParams& params = run_params()) {
   Outcome out;
   if (!p.applicable()) return out;
   rc::detail::TestMetadata meta;
@@ -150,9 +165,9 @@ inline Outcome replay(const Property& p, const std::string& test_id, const rc::d
   meta.description = p.id;
   QuietListener quiet;
   const auto body = p.body;
-  const std::function<void()> wrapped = [body, before_case] {
+  const std::function<void()> wrapped = [body, before_case, recorder] {
     before_case();
-    body();
+    body(recorder);
   };
   const rc::detail::TestResult result = rc::detail::checkProperty(rc::detail::toProperty(wrapped), meta, params, quiet,
                                                                   {{test_id, shrunk_case}});

@@ -36,6 +36,7 @@
 
 #include "backend.hpp"
 #include "reference.hpp"
+#include "registry.hpp"
 #include "scalars.hpp"
 #include "show.hpp"
 #include "trace_inputs.hpp"
@@ -100,14 +101,48 @@ struct TraceEntry {
   std::function<TraceEntry(std::mt19937_64&, double)> retry;
 };
 
-/// The trace of the current thread. enabled is set by the conformance replay only.
+/// The recorder of traced calls. The runner that wants evidence (the conformance replay, the
+/// worst-case search) owns one and passes it explicitly: Registry's run and replay hand it to the
+/// property body (registry.hpp), the law hands it to its backend (catalogue/law.hpp,
+/// OC_BACKEND: `bk` is Traced<B>{recorder}), and every traced call of that backend records into
+/// it. A backend made without a recorder (nullptr: the gtest run, the gate) records nothing.
 struct Trace {
   bool enabled = false;
   std::vector<TraceEntry> entries;
 };
-inline Trace& current_trace() {
-  thread_local Trace t;
-  return t;
+
+/// Replay a failed property's shrunk case (registry.hpp, replay_with) with its backend recording
+/// into `recorder`: enabled for the replay, cleared before every evaluation of the body, so that
+/// what is left is the failing evaluation's calls.
+inline Outcome replay(const Property& p, const std::string& test_id, const rc::detail::Reproduce& shrunk_case,
+                      Trace& recorder, const rc::detail::TestParams& params = run_params()) {
+  recorder.enabled = true;
+  Outcome out = replay_with(p, test_id, shrunk_case, [&recorder] { recorder.entries.clear(); }, &recorder, params);
+  recorder.enabled = false;
+  return out;
+}
+
+/// Record a bad-input call that broke the library's documented result (bad_input_laws.hpp):
+/// graded NaN/Inf when the library returned NaN or Inf where it documents a finite result, else
+/// garbage. There is no MPFR yardstick for bad input: the library's documentation is the answer.
+inline void record_documented_bad_input(Trace* recorder, std::string function, std::string library_functions, std::string inputs,
+                                        std::string observed, std::string documented, std::string input_words,
+                                        bool observed_non_finite) {
+  if (recorder == nullptr || !recorder->enabled || recorder->entries.size() >= 256) return;
+  Trace& t = *recorder;
+  TraceEntry e;
+  e.capability = std::move(function);
+  e.functions = std::move(library_functions);
+  e.inputs = std::move(inputs);
+  e.observed = std::move(observed);
+  e.expected = std::move(documented);
+  e.measure = "documented bad-input result";
+  e.kind = observed_non_finite ? ErrorKind::not_finite : ErrorKind::garbage;
+  e.error = observed_non_finite ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+  e.error_eps = e.error;
+  e.input_class = InputClass::ordinary;
+  e.input_reason = "bad input: " + std::move(input_words);
+  t.entries.push_back(std::move(e));
 }
 
 namespace trace_detail {
@@ -273,9 +308,7 @@ bool within_subnormal_spacing(const R<T>& err) {
   return orient::math::abs(err) <= R<T>(R<T>(4) * R<T>(std::numeric_limits<T>::denorm_min()));
 }
 
-template <class T>
-void record(TraceEntry e) {
-  Trace& t = current_trace();
+inline void record(Trace& t, TraceEntry e) {
   // A law evaluates at most a few dozen calls per case (the monotonicity law samples t); keep
   // the first 256 of a case so that a pathological loop cannot exhaust memory.
   if (t.entries.size() < 256) t.entries.push_back(std::move(e));
@@ -290,7 +323,7 @@ std::string inputs_of(const A&... a) {
 
 }  // namespace trace_detail
 
-/// B with every call traced while current_trace().enabled.
+/// B with every call recorded into the Trace it was made with, while that Trace is enabled.
 ///
 /// Each traced call is recorded by emit(eval, inputs...): `eval` calls B again on the inputs and
 /// grades the result against orient's Reference-precision answer, returning the TraceEntry. The
@@ -317,30 +350,42 @@ struct Traced {
   {
     return B::declared_conventions();
   }
+  static std::vector<DeclaredBadInput> declared_bad_input()
+    requires HasDeclaredBadInput<B>
+  {
+    return B::declared_bad_input();
+  }
+  static constexpr bool checks_bad_input = ChecksBadInput<B>;
+  /// The library itself, for what has no MPFR yardstick (the bad-input probes).
+  using untraced = B;
 
-  static Quat<T> multiply(const Quat<T>& a, const Quat<T>& b)
+  /// Traced<B>{recorder}: B, its calls recorded into `recorder` while recorder->enabled.
+  Traced() = default;
+  explicit Traced(Trace* recorder) : rec_(recorder) {}
+
+  Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) const
     requires HasMultiply<B>
   {
-    if (on())
-      emit([](const Quat<T>& a, const Quat<T>& b) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& a, const Quat<T>& b) {
         return quaternion("multiply", B::multiply(a, b), trace_detail::lift(a) * trace_detail::lift(b), a, b);
       }, a, b);
     return B::multiply(a, b);
   }
-  static Quat<T> conjugate(const Quat<T>& q)
+  Quat<T> conjugate(const Quat<T>& q) const
     requires HasConjugate<B>
   {
-    if (on())
-      emit([](const Quat<T>& q) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q) {
         return quaternion("conjugate", B::conjugate(q), orient::conjugate(trace_detail::lift(q)), q);
       }, q);
     return B::conjugate(q);
   }
-  static Quat<T> inverse(const Quat<T>& q)
+  Quat<T> inverse(const Quat<T>& q) const
     requires HasInverse<B>
   {
-    if (on())
-      emit([](const Quat<T>& q) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q) {
         const Quat<T> r = B::inverse(q);
         TraceEntry e = quaternion("inverse", r, orient::inverse(trace_detail::lift(q)), q);
         // inverse() returning the conjugate is right for unit q only: a convention (backend.hpp).
@@ -356,31 +401,31 @@ struct Traced {
       }, q);
     return B::inverse(q);
   }
-  static Quat<T> normalize(const Quat<T>& q)
+  Quat<T> normalize(const Quat<T>& q) const
     requires HasNormalize<B>
   {
-    if (on())
-      emit([](const Quat<T>& q) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q) {
         return quaternion("normalize", B::normalize(q), orient::normalized(trace_detail::lift(q)), q);
       }, q);
     return B::normalize(q);
   }
   // The reference of a vector rotation is the seed's q p q⁻¹ (exact for any nonzero q).
-  static Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& p)
+  Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& p) const
     requires HasRotate<B>
   {
-    if (on())
-      emit([](const Quat<T>& q, const Vec3<T>& p) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q, const Vec3<T>& p) {
         return vector("rotate", B::rotate(q, p), orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)),
                       orient::norm(trace_detail::lift(p)), q, p);
       }, q, p);
     return B::rotate(q, p);
   }
-  static Vec3<T> rotate_sandwich(const Quat<T>& q, const Vec3<T>& p)
+  Vec3<T> rotate_sandwich(const Quat<T>& q, const Vec3<T>& p) const
     requires HasRotateSandwich<B>
   {
-    if (on())
-      emit([](const Quat<T>& q, const Vec3<T>& p) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q, const Vec3<T>& p) {
         return vector("rotate_sandwich", B::rotate_sandwich(q, p),
                       orient::rotate_sandwich(trace_detail::lift(q), trace_detail::lift(p)), orient::norm(trace_detail::lift(p)),
                       q, p);
@@ -388,50 +433,50 @@ struct Traced {
     return B::rotate_sandwich(q, p);
   }
   // The matrix of the rotation q stands for (q normalized in Reference precision).
-  static Mat3<T> to_matrix(const Quat<T>& q)
+  Mat3<T> to_matrix(const Quat<T>& q) const
     requires HasToMatrix<B>
   {
-    if (on())
-      emit([](const Quat<T>& q) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q) {
         return matrix("to_matrix", B::to_matrix(q), orient::matrix_from_quat(orient::normalized(trace_detail::lift(q))), q);
       }, q);
     return B::to_matrix(q);
   }
   // The quaternion of the rotation nearest to m (m is a rounded rotation matrix, not exactly
   // orthogonal; for an exactly orthogonal m this is m's own quaternion).
-  static Quat<T> from_matrix(const Mat3<T>& m)
+  Quat<T> from_matrix(const Mat3<T>& m) const
     requires HasFromMatrix<B>
   {
-    if (on())
-      emit([](const Mat3<T>& m) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& m) {
         return rotation("from_matrix", B::from_matrix(m), orient::nearest_rotation_quat(trace_detail::lift(m)), true, m);
       }, m);
     return B::from_matrix(m);
   }
-  static Mat3<T> matrix_multiply(const Mat3<T>& a, const Mat3<T>& b)
+  Mat3<T> matrix_multiply(const Mat3<T>& a, const Mat3<T>& b) const
     requires HasMatrixMultiply<B>
   {
-    if (on())
-      emit([](const Mat3<T>& a, const Mat3<T>& b) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& a, const Mat3<T>& b) {
         return matrix("matrix_multiply", B::matrix_multiply(a, b), trace_detail::lift(a) * trace_detail::lift(b), a, b);
       }, a, b);
     return B::matrix_multiply(a, b);
   }
-  static Vec3<T> matrix_apply(const Mat3<T>& a, const Vec3<T>& v)
+  Vec3<T> matrix_apply(const Mat3<T>& a, const Vec3<T>& v) const
     requires HasMatrixApply<B>
   {
-    if (on())
-      emit([](const Mat3<T>& a, const Vec3<T>& v) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& a, const Vec3<T>& v) {
         return vector("matrix_apply", B::matrix_apply(a, v), trace_detail::lift(a) * trace_detail::lift(v),
                       orient::norm(trace_detail::lift(v)), a, v);
       }, a, v);
     return B::matrix_apply(a, v);
   }
-  static Quat<T> from_axis_angle(const Vec3<T>& axis, const T& angle)
+  Quat<T> from_axis_angle(const Vec3<T>& axis, const T& angle) const
     requires HasFromAxisAngle<B>
   {
-    if (on())
-      emit([](const Vec3<T>& axis, const T& angle) {
+    if (on(rec_))
+      emit(rec_, [](const Vec3<T>& axis, const T& angle) {
         TraceEntry e = rotation("from_axis_angle", B::from_axis_angle(axis, angle),
                                 orient::quat_from_axis_angle(orient::normalized(trace_detail::lift(axis)), trace_detail::lift(angle)),
                                 true, axis, angle);
@@ -440,17 +485,17 @@ struct Traced {
       }, axis, angle);
     return B::from_axis_angle(axis, angle);
   }
-  static AxisAngle<T> to_axis_angle(const Quat<T>& q)
+  AxisAngle<T> to_axis_angle(const Quat<T>& q) const
     requires HasToAxisAngle<B>
   {
-    if (on()) emit([](const Quat<T>& q) { return axis_angle_entry(q); }, q);
+    if (on(rec_)) emit(rec_, [](const Quat<T>& q) { return axis_angle_entry(q); }, q);
     return B::to_axis_angle(q);
   }
-  static Quat<T> from_rotation_vector(const Vec3<T>& v)
+  Quat<T> from_rotation_vector(const Vec3<T>& v) const
     requires HasFromRotationVector<B>
   {
-    if (on())
-      emit([](const Vec3<T>& v) {
+    if (on(rec_))
+      emit(rec_, [](const Vec3<T>& v) {
         TraceEntry e = rotation("from_rotation_vector", B::from_rotation_vector(v),
                                 orient::quat_from_rotation_vector(trace_detail::lift(v)), true, v);
         relative_to_angle(e, orient::norm(trace_detail::lift(v)));
@@ -462,11 +507,11 @@ struct Traced {
   // length is the angle, and a tiny rotation's vector is as well conditioned as a big one's;
   // for the identity, absolute). A vector that differs but is the same rotation (length > π, or
   // the other end of a half turn) is a representation difference.
-  static Vec3<T> to_rotation_vector(const Quat<T>& q)
+  Vec3<T> to_rotation_vector(const Quat<T>& q) const
     requires HasToRotationVector<B>
   {
-    if (on())
-      emit([](const Quat<T>& q) {
+    if (on(rec_))
+      emit(rec_, [](const Quat<T>& q) {
         const Vec3<T> r = B::to_rotation_vector(q);
         const Quat<RT> lq = orient::normalized(trace_detail::lift(q));
         TraceEntry e = vector("to_rotation_vector", r, orient::rotation_vector_from_quat(lq), RT(0), q);
@@ -484,56 +529,56 @@ struct Traced {
       }, q);
     return B::to_rotation_vector(q);
   }
-  static Quat<T> rotation_between(const Vec3<T>& a, const Vec3<T>& b)
+  Quat<T> rotation_between(const Vec3<T>& a, const Vec3<T>& b) const
     requires HasRotationBetween<B>
   {
-    if (on()) emit([](const Vec3<T>& a, const Vec3<T>& b) { return rotation_between_entry(a, b); }, a, b);
+    if (on(rec_)) emit(rec_, [](const Vec3<T>& a, const Vec3<T>& b) { return rotation_between_entry(a, b); }, a, b);
     return B::rotation_between(a, b);
   }
-  static Mat3<T> nearest_rotation(const Mat3<T>& m)
+  Mat3<T> nearest_rotation(const Mat3<T>& m) const
     requires HasNearestRotation<B>
   {
-    if (on())
-      emit([](const Mat3<T>& m) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& m) {
         return matrix("nearest_rotation", B::nearest_rotation(m), orient::nearest_rotation(trace_detail::lift(m)), m);
       }, m);
     return B::nearest_rotation(m);
   }
-  static Mat3<T> orthonormalize(const Mat3<T>& m)
+  Mat3<T> orthonormalize(const Mat3<T>& m) const
     requires HasOrthonormalize<B>
   {
-    if (on())
-      emit([](const Mat3<T>& m) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& m) {
         return matrix("orthonormalize", B::orthonormalize(m), orient::orthonormalized(trace_detail::lift(m)), m);
       }, m);
     return B::orthonormalize(m);
   }
-  static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p)
+  Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p) const
     requires HasTransforms<B>
   {
-    if (on())
-      emit([](const Transform<T>& a, const Vec3<T>& p) {
+    if (on(rec_))
+      emit(rec_, [](const Transform<T>& a, const Vec3<T>& p) {
         const Transform<RT> la = trace_detail::lift(a);
         return vector("transform_apply", B::transform_apply(a, p), orient::apply(la, trace_detail::lift(p)),
                       RT(orient::math::abs(la.scale) * orient::norm(trace_detail::lift(p)) + orient::norm(la.translation)), a, p);
       }, a, p);
     return B::transform_apply(a, p);
   }
-  static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b)
+  Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b) const
     requires HasTransforms<B>
   {
-    if (on())
-      emit([](const Transform<T>& a, const Transform<T>& b) {
+    if (on(rec_))
+      emit(rec_, [](const Transform<T>& a, const Transform<T>& b) {
         return transform("transform_compose", B::transform_compose(a, b),
                          orient::compose(trace_detail::lift(a), trace_detail::lift(b)), a, b);
       }, a, b);
     return B::transform_compose(a, b);
   }
-  static Transform<T> transform_inverse(const Transform<T>& a)
+  Transform<T> transform_inverse(const Transform<T>& a) const
     requires HasTransforms<B>
   {
-    if (on())
-      emit([](const Transform<T>& a) {
+    if (on(rec_))
+      emit(rec_, [](const Transform<T>& a) {
         return transform("transform_inverse", B::transform_inverse(a), orient::inverse(trace_detail::lift(a)), a);
       }, a);
     return B::transform_inverse(a);
@@ -541,11 +586,11 @@ struct Traced {
 
   // Matrix interpolation: the reference is orient's interpolate_matrices (axis–angle) of the
   // rotations nearest to a and b, and orient's elementwise lerp.
-  static Mat3<T> interpolate_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t)
+  Mat3<T> interpolate_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t) const
     requires HasMatrixInterpolation<B>
   {
-    if (on())
-      emit([](const Mat3<T>& a, const Mat3<T>& b, const T& t) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& a, const Mat3<T>& b, const T& t) {
         if (!(t >= T(0) && t <= T(1))) return outside_domain("interpolate_matrices");
         return matrix("interpolate_matrices", B::interpolate_matrices(a, b, t),
                       orient::interpolate_matrices(orient::nearest_rotation(trace_detail::lift(a)),
@@ -554,11 +599,11 @@ struct Traced {
       }, a, b, t);
     return B::interpolate_matrices(a, b, t);
   }
-  static Mat3<T> lerp_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t)
+  Mat3<T> lerp_matrices(const Mat3<T>& a, const Mat3<T>& b, const T& t) const
     requires HasMatrixLerp<B>
   {
-    if (on())
-      emit([](const Mat3<T>& a, const Mat3<T>& b, const T& t) {
+    if (on(rec_))
+      emit(rec_, [](const Mat3<T>& a, const Mat3<T>& b, const T& t) {
         if (!(t >= T(0) && t <= T(1))) return outside_domain("lerp_matrices");
         return matrix("lerp_matrices", B::lerp_matrices(a, b, t),
                       orient::lerp_matrices(trace_detail::lift(a), trace_detail::lift(b), trace_detail::lift(t)), a, b, t);
@@ -566,13 +611,13 @@ struct Traced {
     return B::lerp_matrices(a, b, t);
   }
   // Keyframe alignment changes signs only: forwarded untraced (its laws compare signs exactly).
-  static std::size_t align_keyframe_signs(std::vector<Quat<T>>& keys)
+  std::size_t align_keyframe_signs(std::vector<Quat<T>>& keys) const
     requires HasKeyframeAlignment<B>
   {
     return B::align_keyframe_signs(keys);
   }
 
-  static std::vector<EulerConvention<T>> euler_conventions()
+  std::vector<EulerConvention<T>> euler_conventions() const
     requires HasEuler<B>
   {
     std::vector<EulerConvention<T>> cs = B::euler_conventions();
@@ -582,9 +627,9 @@ struct Traced {
       const std::string fns = c.functions;
       if (c.to_quat) {
         auto f = c.to_quat;
-        c.to_quat = [f, s, label, fns](const EulerAngles<T>& a) {
-          if (on())
-            emit([f, s, label, fns](const EulerAngles<T>& a) {
+        c.to_quat = [rec = rec_, f, s, label, fns](const EulerAngles<T>& a) {
+          if (on(rec))
+            emit(rec, [f, s, label, fns](const EulerAngles<T>& a) {
               TraceEntry e = rotation("euler.to_quat" + label, f(a), orient::quat_from_euler(s, trace_detail::lift(a)), true, a);
               e.functions = fns;
               const T dl = orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(a[1]) : orient::math::sin(a[1]));
@@ -601,9 +646,9 @@ struct Traced {
         // library's threshold is its own convention ("euler.lock"), unless the flag is set a
         // visible distance (1e-3) from lock, or clear at D = 0 exactly, which no threshold explains.
         auto f = c.gimbal_lock;
-        c.gimbal_lock = [f, s, label, fns](const Quat<T>& q) {
-          if (on())
-            emit([f, s, label, fns](const Quat<T>& q) {
+        c.gimbal_lock = [rec = rec_, f, s, label, fns](const Quat<T>& q) {
+          if (on(rec))
+            emit(rec, [f, s, label, fns](const Quat<T>& q) {
               const bool flag = f(q);
               const auto want = orient::euler_from_quat(s, orient::normalized(trace_detail::lift(q)));
               const RT dd = orient::math::abs(orient::is_tait_bryan(s) ? orient::math::cos(want.angles[1])
@@ -632,9 +677,9 @@ struct Traced {
       if (c.from_quat) {
         auto f = c.from_quat;
         const bool canonical = c.canonical_ranges;
-        c.from_quat = [f, s, label, canonical, fns](const Quat<T>& q) {
-          if (on())
-            emit([f, s, label, canonical, fns](const Quat<T>& q) {
+        c.from_quat = [rec = rec_, f, s, label, canonical, fns](const Quat<T>& q) {
+          if (on(rec))
+            emit(rec, [f, s, label, canonical, fns](const Quat<T>& q) {
               TraceEntry e = euler_angles("euler.from_quat" + label, f(q), s, q, canonical);
               e.functions = fns;
               return e;
@@ -646,7 +691,7 @@ struct Traced {
     return cs;
   }
 
-  static std::vector<Interpolator<T>> interpolators()
+  std::vector<Interpolator<T>> interpolators() const
     requires HasInterpolators<B>
   {
     std::vector<Interpolator<T>> ms = B::interpolators();
@@ -656,9 +701,9 @@ struct Traced {
       const InterpolatorTraits tr = m.traits;
       const std::string label = "interpolate[" + m.name + "]";
       const std::string fns = m.functions;
-      m.fn = [f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
-        if (on())
-          emit([f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
+      m.fn = [rec = rec_, f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
+        if (on(rec))
+          emit(rec, [f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
             if (!(t >= T(0) && t <= T(1))) return outside_domain(label);
             const Quat<T> r = f(p, q, t);
             const Quat<RT> lp = trace_detail::lift(p), lq = trace_detail::lift(q);
@@ -687,7 +732,9 @@ struct Traced {
   }
 
  private:
-  static bool on() { return current_trace().enabled; }
+  Trace* rec_ = nullptr;
+
+  static bool on(const Trace* recorder) { return recorder != nullptr && recorder->enabled; }
 
   /// Record eval(in...) with the inputs' class and a retry closure that re-evaluates it at
   /// perturbed inputs (itself with the same retry, so the search can keep climbing).
@@ -704,8 +751,8 @@ struct Traced {
     return e;
   }
   template <class Eval, class... A>
-  static void emit(const Eval& eval, const A&... in) {
-    trace_detail::record<T>(make_entry(eval, in...));
+  static void emit(Trace* recorder, const Eval& eval, const A&... in) {
+    trace_detail::record(*recorder, make_entry(eval, in...));
   }
 
   /// A perturbed input outside the function's domain (an interpolation parameter outside

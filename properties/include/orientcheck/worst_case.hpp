@@ -171,13 +171,13 @@ inline WorstCaseSearch search_worst_case(const Property& p, const std::string& t
                                          const std::vector<DeclaredConvention>& declared, const WorstCaseOptions& o) {
   WorstCaseSearch s;
   if (!p.applicable()) return s;
-  Trace& trace = current_trace();
+  Trace trace;  // the search's own recorder, handed to every evaluation of the body
   const auto body = p.body;
   const std::function<void()> explore = [&] {
     trace.entries.clear();
     bool failed = false;
     try {
-      body();
+      body(&trace);
     } catch (const rc::detail::CaseResult& r) {
       if (r.type == rc::detail::CaseResult::Type::Discard) throw;  // RapidCheck discards it, as in the real run
       failed = r.type == rc::detail::CaseResult::Type::Failure;
@@ -208,7 +208,6 @@ inline WorstCaseSearch search_worst_case(const Property& p, const std::string& t
   params.maxSize = 100;  // docs/references/pitfalls.md: larger sizes hit an undefined shift in this RapidCheck
   params.maxDiscardRatio = 100;
   QuietListener quiet;
-  const bool was = trace.enabled;
   trace.enabled = true;
   rc::detail::checkProperty(rc::detail::toProperty(explore), meta, params, quiet, {});
   trace.enabled = false;
@@ -219,7 +218,6 @@ inline WorstCaseSearch search_worst_case(const Property& p, const std::string& t
     if (std::get<2>(key) == static_cast<int>(BlameCategory::defect))
       worst_case_detail::climb(f, declared, o.climb_evaluations, ++climb_seed);
   }
-  trace.enabled = was;
   return s;
 }
 

@@ -58,33 +58,35 @@ T pi_below() {
 }
 
 /// An angle θ ∈ (0, π) for the round trips: generic in [1e-3, π − 1e-3] (weight 2), tiny down to
-/// the subnormal range (1), or π − tiny, at most the largest T below π (1).
+/// the subnormal range (1), or π − tiny, at most the largest T below π (1). Every draw is named
+/// after `name`, the angle's name in the law, so a counterexample says which kind it drew.
 template <class T>
-T draw_open_angle() {
+T draw_open_angle(const std::string& name) {
   const T p = orient::pi<T>();
-  switch (*gen::uniform_int<int>(0, 3)) {
+  switch (*gen::uniform_int<int>(0, 3).as(name + " kind (0, 1 generic, 2 tiny, 3 pi - tiny)")) {
     case 0:
-    case 1: return *gen::real_in<T>(T(1e-3), T(p - T(1e-3)));
-    case 2: return *gen::tiny_angle<T>();
-    default: return orient::math::min(T(p - *gen::tiny_angle<T>()), pi_below<T>());
+    case 1: return gen::draw(gen::real_in<T>(T(1e-3), T(p - T(1e-3))), name);
+    case 2: return gen::draw(gen::tiny_angle<T>(), name);
+    default: return orient::math::min(T(p - gen::draw(gen::tiny_angle<T>(), "pi - " + name)), pi_below<T>());
   }
 }
 
 /// Any angle for the forward laws: generic in [−π, π] (weight 3), ±tiny (1), ±(π − tiny) or ±π
-/// (1), a multiple k·π/2 with k ∈ [−8, 8] (1), or generic in [−4π, 4π] (1).
+/// (1), a multiple k·π/2 with k ∈ [−8, 8] (1), or generic in [−4π, 4π] (1). Named after `name`.
 template <class T>
-T draw_any_angle() {
+T draw_any_angle(const std::string& name) {
   const T p = orient::pi<T>();
-  const bool negative = *gen::uniform_int<int>(0, 1) == 1;
+  const bool negative = *gen::uniform_int<int>(0, 1).as("sign of " + name + " (0 +, 1 -; kinds 3 and 4 only)") == 1;
   T a(0);
-  switch (*gen::uniform_int<int>(0, 6)) {
+  switch (*gen::uniform_int<int>(0, 6).as(name + " kind (0-2 in [-pi, pi], 3 +-tiny, 4 +-(pi - tiny), 5 k pi/2, "
+                                           "6 in [-4 pi, 4 pi])")) {
     case 0:
     case 1:
-    case 2: return *gen::real_in<T>(T(-p), p);
-    case 3: a = *gen::tiny_angle<T>(); break;
-    case 4: a = T(p - *gen::tiny_angle<T>()); break;
-    case 5: return T(T(*gen::uniform_int<int>(-8, 8)) * p / T(2));
-    default: return *gen::real_in<T>(T(T(-4) * p), T(T(4) * p));
+    case 2: return gen::draw(gen::real_in<T>(T(-p), p), name);
+    case 3: a = gen::draw(gen::tiny_angle<T>(), "|" + name + "|"); break;
+    case 4: a = T(p - gen::draw(gen::tiny_angle<T>(), "pi - |" + name + "|")); break;
+    case 5: return T(T(*gen::uniform_int<int>(-8, 8).as("k (" + name + " = k pi/2)")) * p / T(2));
+    default: return gen::draw(gen::real_in<T>(T(T(-4) * p), T(T(4) * p)), name);
   }
   return negative ? T(-a) : a;
 }
@@ -141,15 +143,16 @@ inline void require(const Verdict& v, const std::string& context) {
 }
 
 /// A rotation-vector length: in (0, pi) (weight 1), tiny down to subnormal (1), pi minus a tiny
-/// amount (1), beyond pi up to 3 pi (1), or exactly 0 (1). Drawn exactly (hex in counterexamples).
+/// amount (1), beyond pi up to 3 pi (1), or exactly 0 (1). Drawn exactly (hex in counterexamples),
+/// named after `name`.
 template <class T>
-T draw_rotation_vector_length() {
+T draw_rotation_vector_length(const std::string& name) {
   const T p = orient::pi<T>();
-  switch (*gen::uniform_int<int>(0, 4)) {
-    case 0: return gen::draw(gen::real_in<T>(T(0), p));
-    case 1: return gen::draw(gen::tiny_angle<T>());
-    case 2: return T(p - gen::draw(gen::tiny_angle<T>()));
-    case 3: return gen::draw(gen::real_in<T>(p, T(T(3) * p)));
+  switch (*gen::uniform_int<int>(0, 4).as(name + " kind (0 in (0, pi), 1 tiny, 2 pi - tiny, 3 in [pi, 3 pi], 4 0)")) {
+    case 0: return gen::draw(gen::real_in<T>(T(0), p), name);
+    case 1: return gen::draw(gen::tiny_angle<T>(), name);
+    case 2: return T(p - gen::draw(gen::tiny_angle<T>(), "pi - " + name));
+    case 3: return gen::draw(gen::real_in<T>(p, T(T(3) * p)), name);
     default: return T(0);
   }
 }
@@ -168,13 +171,13 @@ void add_axis_angle_laws(Registry& r) {
       "from_axis_angle", "from_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> a = *gen::axis<T>();
-        const T theta = ad::draw_any_angle<T>();
+        const Vec3<T> a = *gen::axis<T>().as("axis a");
+        const T theta = ad::draw_any_angle<T>("angle t");
         ad::tag_angle(theta);
         ad::tag_axis(a);
         const T h = T(theta / T(2));
         const Quat<T> want = Quat<T>::from_parts(orient::math::cos(h), orient::math::sin(h) * a);
-        ad::require(rotations_close(BK::from_axis_angle(a, theta), want, ulps<T>(8)),
+        ad::require(rotations_close(bk.from_axis_angle(a, theta), want, ulps<T>(8)),
                     "from_axis_angle(" + exact(a) + ", " + exact(theta) + ")");
       });
 
@@ -189,10 +192,10 @@ void add_axis_angle_laws(Registry& r) {
       "to_axis_angle, from_axis_angle", "to_axis_angle, from_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
-        const AxisAngle<T> aa = BK::to_axis_angle(q);
-        ad::require(rotations_close(BK::from_axis_angle(aa.axis, aa.angle), q, ulps<T>(16)),
+        const AxisAngle<T> aa = bk.to_axis_angle(q);
+        ad::require(rotations_close(bk.from_axis_angle(aa.axis, aa.angle), q, ulps<T>(16)),
                     "to_axis_angle gave axis " + exact(aa.axis) + ", angle " + exact(aa.angle));
       });
 
@@ -207,9 +210,9 @@ void add_axis_angle_laws(Registry& r) {
       "to_axis_angle", "to_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
-        const AxisAngle<T> a = BK::to_axis_angle(q), b = BK::to_axis_angle(-q);
+        const AxisAngle<T> a = bk.to_axis_angle(q), b = bk.to_axis_angle(-q);
         const std::string where = "q = " + exact(q) + ": (" + exact(a.axis) + ", " + exact(a.angle) + "), -q: (" +
                                   exact(b.axis) + ", " + exact(b.angle) + ")";
         const T top = gen::advance_ulps(orient::pi<T>(), 1);
@@ -237,11 +240,11 @@ void add_axis_angle_laws(Registry& r) {
       "from_axis_angle, to_axis_angle", "from_axis_angle, to_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> a = *gen::axis<T>();
-        const T theta = ad::draw_open_angle<T>();
+        const Vec3<T> a = *gen::axis<T>().as("axis a");
+        const T theta = ad::draw_open_angle<T>("angle t");
         ad::tag_angle(theta);
         ad::tag_axis(a);
-        const AxisAngle<T> back = BK::to_axis_angle(BK::from_axis_angle(a, theta));
+        const AxisAngle<T> back = bk.to_axis_angle(bk.from_axis_angle(a, theta));
         const std::string where = "(" + exact(a) + ", " + exact(theta) + ") came back as (" + exact(back.axis) +
                                   ", " + exact(back.angle) + ")";
         const T s_min = ad::subnormal_step<T>();
@@ -264,12 +267,12 @@ void add_axis_angle_laws(Registry& r) {
       "from_axis_angle, to_axis_angle", "from_axis_angle, to_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> a = *gen::axis<T>();
-        const T theta = *gen::tiny_angle<T>();
+        const Vec3<T> a = *gen::axis<T>().as("axis a");
+        const T theta = gen::draw(gen::tiny_angle<T>(), "angle t");
         ad::tag_angle(theta);
-        const Quat<T> q = BK::from_axis_angle(a, theta);
+        const Quat<T> q = bk.from_axis_angle(a, theta);
         const T tol = T(ulps<T>(8) * theta + T(8) * ad::subnormal_step<T>());
-        const T t_plus = BK::to_axis_angle(q).angle, t_minus = BK::to_axis_angle(-q).angle;
+        const T t_plus = bk.to_axis_angle(q).angle, t_minus = bk.to_axis_angle(-q).angle;
         if (!(orient::math::abs(T(t_plus - theta)) <= tol))
           RC_FAIL("angle of from_axis_angle(" + exact(a) + ", " + exact(theta) + ") = " + exact(q) + " came back as " +
                   exact(t_plus) + ", tolerance " + exact(tol));
@@ -289,15 +292,17 @@ void add_axis_angle_laws(Registry& r) {
       "from_axis_angle, to_axis_angle", "from_axis_angle, to_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> a = *gen::axis<T>();
+        const Vec3<T> a = *gen::axis<T>().as("axis a");
         const T p = orient::pi<T>();
-        const T theta = *gen::uniform_int<int>(0, 7) == 0 ? p : T(p - *gen::tiny_angle<T>());
+        const T theta = *gen::uniform_int<int>(0, 7).as("angle t kind (0 nearest T to pi, 1-7 pi - d)") == 0
+                            ? p
+                            : T(p - gen::draw(gen::tiny_angle<T>(), "d (angle t = pi - d)"));
         const bool past_pi = !(orient::math::cos(T(theta / T(2))) > T(0));
         RC_CLASSIFY(theta == p, "t = nearest T to pi");
         RC_CLASSIFY(past_pi, "t beyond the true pi");
         RC_CLASSIFY(T(p - theta) < orient::math::sqrt(orient::eps<T>()) && theta != p, "pi - t < sqrt(eps)");
         ad::tag_axis(a);
-        const AxisAngle<T> back = BK::to_axis_angle(BK::from_axis_angle(a, theta));
+        const AxisAngle<T> back = bk.to_axis_angle(bk.from_axis_angle(a, theta));
         const Vec3<T> want_axis = past_pi ? -a : a;
         const T want_angle = past_pi ? T(T(2) * p - theta) : theta;
         const std::string where = "(" + exact(a) + ", " + exact(theta) + ") came back as (" + exact(back.axis) +
@@ -327,8 +332,8 @@ void add_axis_angle_laws(Registry& r) {
       "from_rotation_vector", "from_rotation_vector", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> d = *gen::axis<T>();
-        const T len = ad::draw_rotation_vector_length<T>();
+        const Vec3<T> d = *gen::axis<T>().as("direction of r");
+        const T len = ad::draw_rotation_vector_length<T>("|r|");
         const Vec3<T> rv = len * d;
         ad::tag_angle(orient::norm(rv));
         // The reference in ReferenceFor<T> from the exact rv, rounded once: the library is held to
@@ -336,7 +341,7 @@ void add_axis_angle_laws(Registry& r) {
         const Quat<T> want = len == T(0) ? Quat<T>::identity()
                                          : reference::in_reference<T>(
                                                [](const auto& v) { return orient::quat_from_axis_angle(v, orient::norm(v)); }, rv);
-        ad::require(rotations_close(BK::from_rotation_vector(rv), want, T(ulps<T>(4) + ulps<T>(2) * orient::norm(rv))),
+        ad::require(rotations_close(bk.from_rotation_vector(rv), want, T(ulps<T>(4) + ulps<T>(2) * orient::norm(rv))),
                     "from_rotation_vector(" + exact(rv) + ")");
       });
 
@@ -354,17 +359,17 @@ void add_axis_angle_laws(Registry& r) {
       "from_rotation_vector, to_rotation_vector", "from_rotation_vector, to_rotation_vector", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> d = *gen::uniform_direction<T>();
+        const Vec3<T> d = *gen::uniform_direction<T>().as("direction of r");
         const T p = orient::pi<T>();
-        const T len = ad::draw_rotation_vector_length<T>();
+        const T len = ad::draw_rotation_vector_length<T>("|r|");
         const Vec3<T> rv = len * d;
         const T n = orient::norm(rv);
         ad::tag_angle(n);
-        const Quat<T> q = BK::from_rotation_vector(rv);
-        const Vec3<T> back = BK::to_rotation_vector(q);
+        const Quat<T> q = bk.from_rotation_vector(rv);
+        const Vec3<T> back = bk.to_rotation_vector(q);
         const std::string where = "r = " + exact(rv) + " came back as " + exact(back);
         if (!(orient::norm(back) <= T(p + ulps<T>(4) * p))) RC_FAIL(where + ": longer than pi");
-        ad::require(rotations_close(BK::from_rotation_vector(back), q, ulps<T>(16)), where + ": as rotations");
+        ad::require(rotations_close(bk.from_rotation_vector(back), q, ulps<T>(16)), where + ": as rotations");
         if (n <= T(p - ulps<T>(32))) {
           const T floor = T(T(8) * ad::subnormal_step<T>() / ulps<T>(8));
           ad::require(vectors_close(back, rv, ulps<T>(8), floor), where);
@@ -380,10 +385,10 @@ void add_axis_angle_laws(Registry& r) {
       "to_rotation_vector, to_axis_angle", "to_rotation_vector, to_axis_angle", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
-        const AxisAngle<T> aa = BK::to_axis_angle(q);
-        const Vec3<T> rv = BK::to_rotation_vector(q);
+        const AxisAngle<T> aa = bk.to_axis_angle(q);
+        const Vec3<T> rv = bk.to_rotation_vector(q);
         const Vec3<T> want = aa.angle * aa.axis;
         const T floor = T(T(4) * ad::subnormal_step<T>() / ulps<T>(4));
         const Verdict v = vectors_close(rv, want, ulps<T>(4), floor);
@@ -405,12 +410,12 @@ void add_axis_angle_laws(Registry& r) {
       "from_axis_angle, to_matrix", "from_axis_angle, to_matrix", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> a = *gen::axis<T>();
-        const T theta = ad::draw_any_angle<T>();
-        const Vec3<T> pv = *gen::vector<T>();
+        const Vec3<T> a = *gen::axis<T>().as("axis a");
+        const T theta = ad::draw_any_angle<T>("angle t");
+        const Vec3<T> pv = *gen::vector<T>().as("p");
         ad::tag_angle(theta);
         ad::tag_axis(a);
-        const Mat3<T> m = BK::to_matrix(BK::from_axis_angle(a, theta));
+        const Mat3<T> m = bk.to_matrix(bk.from_axis_angle(a, theta));
         const std::string where = "axis " + exact(a) + ", angle " + exact(theta);
         ad::require(matrices_close(m, orient::matrix_from_axis_angle(a, theta), ulps<T>(16)), where);
         ad::require(vectors_close(m * pv, ad::rodrigues(a, theta, pv), ulps<T>(16), orient::norm(pv)),
@@ -427,13 +432,18 @@ void add_axis_angle_laws(Registry& r) {
       "from_axis_angle, multiply", "from_axis_angle, multiply", [](auto tag) {
         OC_BACKEND(tag);
         namespace ad = axis_angle_detail;
-        const Vec3<T> a = *gen::axis<T>();
+        const Vec3<T> a = *gen::axis<T>().as("axis a");
         const T p = orient::pi<T>();
-        const T t1 = *gen::uniform_int<int>(0, 3) == 0 ? *gen::tiny_angle<T>() : *gen::real_in<T>(T(-p), p);
-        const T t2 = *gen::uniform_int<int>(0, 3) == 0 ? *gen::tiny_angle<T>() : *gen::real_in<T>(T(-p), p);
+        const auto draw_angle = [&p](const std::string& name) {
+          return *gen::uniform_int<int>(0, 3).as(name + " kind (0 tiny, 1-3 in [-pi, pi])") == 0
+                     ? gen::draw(gen::tiny_angle<T>(), name)
+                     : gen::draw(gen::real_in<T>(T(-p), p), name);
+        };
+        const T t1 = draw_angle("t1");
+        const T t2 = draw_angle("t2");
         ad::tag_angle(t1);
-        const Quat<T> prod = BK::multiply(BK::from_axis_angle(a, t1), BK::from_axis_angle(a, t2));
-        ad::require(rotations_close(prod, BK::from_axis_angle(a, T(t1 + t2)), ulps<T>(24)),
+        const Quat<T> prod = bk.multiply(bk.from_axis_angle(a, t1), bk.from_axis_angle(a, t2));
+        ad::require(rotations_close(prod, bk.from_axis_angle(a, T(t1 + t2)), ulps<T>(24)),
                     "axis " + exact(a) + ", angles " + exact(t1) + " and " + exact(t2));
       });
 }

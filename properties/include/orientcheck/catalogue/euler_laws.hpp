@@ -1,5 +1,5 @@
 // orientcheck/catalogue/euler_laws.hpp — Euler angles, in the conventions the backend itself
-// lists (BK::euler_conventions()): round trips, the meaning of each convention, gimbal lock,
+// lists (bk.euler_conventions()): round trips, the meaning of each convention, gimbal lock,
 // canonical ranges, and the seed's observation that interpolating Euler angles does not
 // interpolate rotations (slide 18).
 //
@@ -114,20 +114,21 @@ inline void require(const Verdict& v, const std::string& context) {
 }
 
 /// Canonical-range angles away from gimbal lock: outer angles uniform in [−π, π] (the endpoints
-/// included), middle angle uniform over the part of its canonical range where D ≥ 1e-2.
+/// included), middle angle uniform over the part of its canonical range where D ≥ 1e-2. The
+/// draws are named `name`[0], `name`[1], `name`[2] after the triple's name in the law.
 template <class T>
-EulerAngles<T> draw_away_from_lock(const EulerSequence& s) {
+EulerAngles<T> draw_away_from_lock(const EulerSequence& s, const std::string& name) {
   const T p = orient::pi<T>();
-  const T a0 = gen::draw(gen::real_in<T>(T(-p), p));
+  const T a0 = gen::draw(gen::real_in<T>(T(-p), p), name + "[0]");
   T middle;
   if (orient::is_tait_bryan(s)) {
     const T beta = orient::math::acos(T(0.01));  // |cos θ1| ≥ 1e-2  ⇔  |θ1| ≤ acos(1e-2)
-    middle = gen::draw(gen::real_in<T>(T(-beta), beta));
+    middle = gen::draw(gen::real_in<T>(T(-beta), beta), name + "[1]");
   } else {
     const T alpha = orient::math::asin(T(0.01));  // sin θ1 ≥ 1e-2  ⇔  θ1 ∈ [asin(1e-2), π − asin(1e-2)]
-    middle = gen::draw(gen::real_in<T>(alpha, T(p - alpha)));
+    middle = gen::draw(gen::real_in<T>(alpha, T(p - alpha)), name + "[1]");
   }
-  const T a2 = gen::draw(gen::real_in<T>(T(-p), p));
+  const T a2 = gen::draw(gen::real_in<T>(T(-p), p), name + "[2]");
   return {{a0, middle, a2}};
 }
 
@@ -135,23 +136,28 @@ EulerAngles<T> draw_away_from_lock(const EulerSequence& s) {
 /// angle is one of the two lock values (the nearest T), then: kept exactly (kind 0); moved by
 /// −4..4 ulps (kind 1, "within a few ulps"); moved by j·ε, j ∈ [−128, 128] (kind 2, a sweep across
 /// the flag threshold and the grey zone: D ≈ |j|·ε); or moved by a log-uniform offset from ε/32
-/// to 2^-10 ≈ 1e-3 either way (kind 3).
+/// to 2^-10 ≈ 1e-3 either way (kind 3). Named after `name` as draw_away_from_lock.
 template <class T>
-EulerAngles<T> draw_near_lock(const EulerSequence& s) {
+EulerAngles<T> draw_near_lock(const EulerSequence& s, const std::string& name) {
   const T p = orient::pi<T>();
-  const T lock = lock_middle<T>(s, *gen::uniform_int<int>(0, 1) == 1);
+  const std::string mid = name + "[1]";
+  const bool upper = *gen::uniform_int<int>(0, 1).as(mid + " lock value (0 -pi/2 or 0, 1 +pi/2 or pi)") == 1;
+  const T lock = lock_middle<T>(s, upper);
   T middle = lock;
-  switch (*gen::uniform_int<int>(0, 3)) {
+  switch (*gen::uniform_int<int>(0, 3).as(mid + " offset kind (0 at lock, 1 ulps, 2 multiple of eps, 3 up to 1e-3)")) {
     case 0: break;
-    case 1: middle = gen::advance_ulps(lock, *gen::uniform_int<int>(-4, 4)); break;
-    case 2: middle = T(lock + T(*gen::uniform_int<int>(-128, 128)) * orient::eps<T>()); break;
+    case 1: middle = gen::advance_ulps(lock, *gen::uniform_int<int>(-4, 4).as(mid + " offset (ulps)")); break;
+    case 2:
+      middle = T(lock + T(*gen::uniform_int<int>(-128, 128).as(mid + " offset (multiple of eps)")) * orient::eps<T>());
+      break;
     default: {
-      const T offset = gen::draw(gen::log_uniform<T>(-std::numeric_limits<T>::digits - 4, -10));
-      middle = *gen::uniform_int<int>(0, 1) == 1 ? T(lock + offset) : T(lock - offset);
+      const T offset = gen::draw(gen::log_uniform<T>(-std::numeric_limits<T>::digits - 4, -10), "|" + mid + " offset|");
+      middle = *gen::uniform_int<int>(0, 1).as("sign of " + mid + " offset (0 -, 1 +)") == 1 ? T(lock + offset)
+                                                                                          : T(lock - offset);
     }
   }
-  const T a0 = gen::draw(gen::real_in<T>(T(-p), p));
-  const T a2 = gen::draw(gen::real_in<T>(T(-p), p));
+  const T a0 = gen::draw(gen::real_in<T>(T(-p), p), name + "[0]");
+  const T a2 = gen::draw(gen::real_in<T>(T(-p), p), name + "[2]");
   return {{a0, middle, a2}};
 }
 
@@ -173,15 +179,15 @@ void tag_lock_distance(const EulerSequence& s, const T& middle) {
 
 /// A rotation to decompose in convention s: any rotation (gen::rotation, weight 2), or the
 /// rotation of angles at or near lock (weight 1), built with orient's quat_from_euler (the input,
-/// not the operation under test). Tagged with its class.
+/// not the operation under test). Tagged with its class. Named `name` (the angles `name`.angles).
 template <class T>
-Quat<T> draw_rotation_for(const EulerSequence& s) {
-  if (*gen::uniform_int<int>(0, 2) < 2) {
-    const Quat<T> q = *gen::rotation<T>();
+Quat<T> draw_rotation_for(const EulerSequence& s, const std::string& name) {
+  if (*gen::uniform_int<int>(0, 2).as(name + " kind (0, 1 any rotation, 2 from angles near lock)") < 2) {
+    const Quat<T> q = *gen::rotation<T>().as(name);
     tag_rotation(q);
     return q;
   }
-  const EulerAngles<T> e = draw_near_lock<T>(s);
+  const EulerAngles<T> e = draw_near_lock<T>(s, name + ".angles");
   tag_lock_distance(s, e[1]);
   return orient::quat_from_euler(s, e);
 }
@@ -225,14 +231,18 @@ R lerp_slerp_separation(const EulerSequence& s, const EulerAngles<R>& e0, const 
   return orient::angle_between(orient::normalized(orient::quat_from_euler(s, mid)), orient::normalized(q0 + q1));
 }
 
-/// Angles anywhere in [-pi, pi]^3 (weight 2) or at/near gimbal lock for s (weight 1).
+/// Angles anywhere in [-pi, pi]^3 (weight 2) or at/near gimbal lock for s (weight 1), named after
+/// `name` as draw_away_from_lock.
 template <class T>
-EulerAngles<T> draw_anywhere_or_near_lock(const EulerSequence& s) {
+EulerAngles<T> draw_anywhere_or_near_lock(const EulerSequence& s, const std::string& name) {
   const T p = orient::pi<T>();
-  if (*gen::uniform_int<int>(0, 2) < 2)
-    return EulerAngles<T>{{gen::draw(gen::real_in<T>(T(-p), p)), gen::draw(gen::real_in<T>(T(-p), p)),
-                           gen::draw(gen::real_in<T>(T(-p), p))}};
-  return draw_near_lock<T>(s);
+  if (*gen::uniform_int<int>(0, 2).as(name + " kind (0, 1 anywhere, 2 near gimbal lock)") < 2) {
+    const T a0 = gen::draw(gen::real_in<T>(T(-p), p), name + "[0]");
+    const T a1 = gen::draw(gen::real_in<T>(T(-p), p), name + "[1]");
+    const T a2 = gen::draw(gen::real_in<T>(T(-p), p), name + "[2]");
+    return EulerAngles<T>{{a0, a1, a2}};
+  }
+  return draw_near_lock<T>(s, name);
 }
 
 }  // namespace euler_detail
@@ -248,7 +258,7 @@ void per_convention(Registry& r, const std::string& id, const std::string& text,
                     const std::string& functions, const std::string& needs, const std::string& what, Eligible eligible,
                     Body body) {
   if constexpr (Applicable) {
-    const auto cs = B::euler_conventions();
+    const auto cs = backend_with<B>(nullptr).euler_conventions();
     bool any = false;
     for (std::size_t i = 0; i < cs.size(); ++i) {
       if (!eligible(cs, cs[i])) continue;
@@ -261,7 +271,7 @@ void per_convention(Registry& r, const std::string& id, const std::string& text,
         if (cs[j].sequence == cs[i].sequence) ++same;
       if (same > 1) name += " #" + std::to_string(same);
       r.add(id + "[" + name + "]", text, tolerance,
-            functions + " [" + name + ": " + cs[i].functions + "]", [body, i] { body(BackendTag<B>{}, i); });
+            functions + " [" + name + ": " + cs[i].functions + "]", std::function<void(Trace*)>([body, i](Trace* rec) { body(BackendTag<B>{rec}, i); }));
     }
     if (!any) r.not_applicable(id, text, tolerance, "backend lists no " + what);
   } else {
@@ -292,10 +302,10 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
-        const EulerAngles<T> e = ed::draw_away_from_lock<T>(s);
+        const EulerAngles<T> e = ed::draw_away_from_lock<T>(s, "a");
         const T d = ed::lock_distance(s, e[1]);
         RC_CLASSIFY(d < T(0.1), "lock distance in [1e-2, 1e-1)");
         const EulerAngles<T> got = c->from_quat(c->to_quat(e));
@@ -323,9 +333,9 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
-        const Quat<T> q = ed::draw_rotation_for<T>(c->sequence);
+        const Quat<T> q = ed::draw_rotation_for<T>(c->sequence, "q");
         const EulerAngles<T> e = c->from_quat(q);
         ed::require(unit_rotations_close(c->to_quat(e), q, ulps<T>(40)),
                     ed::label(*c) + ": to_quat(from_quat(q)) with from_quat(q) = " + ed::exact_angles(e));
@@ -345,10 +355,10 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
-        const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(s);
+        const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(s, "a");
         const auto axis_q = [](orient::Axis a, const T& angle) {
           Vec3<T> u{T(0), T(0), T(0)};
           u[orient::axis_index(a)] = T(1);
@@ -375,7 +385,7 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto partner = [&cs](const EulerConvention<T>& x) -> const EulerConvention<T>* {
           for (const EulerConvention<T>& y : cs)
             if (y.sequence == orient::reversed(x.sequence)) return &y;
@@ -383,7 +393,7 @@ void add_euler_laws(Registry& r) {
         };
         const auto* c = &cs[index];
         const EulerConvention<T>* rev = partner(*c);
-        const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(c->sequence);
+        const EulerAngles<T> e = ed::draw_anywhere_or_near_lock<T>(c->sequence, "t");
         ed::require(rotations_close(c->to_quat(e), rev->to_quat(orient::reversed(e)), ulps<T>(16)),
                     ed::label(*c) + " vs " + ed::label(*rev) + " at " + ed::exact_angles(e));
       });
@@ -400,10 +410,10 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
-        const Quat<T> q = ed::draw_rotation_for<T>(s);
+        const Quat<T> q = ed::draw_rotation_for<T>(s, "q");
         const EulerAngles<T> e = c->from_quat(q);
         const T p = orient::pi<T>(), h = T(orient::pi<T>() / T(2));
         const bool outer = e[0] > T(-p) && e[0] <= p && e[2] > T(-p) && e[2] <= p;
@@ -431,10 +441,10 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
-        const EulerAngles<T> e = ed::draw_near_lock<T>(s);
+        const EulerAngles<T> e = ed::draw_near_lock<T>(s, "a");
         ed::tag_lock_distance(s, e[1]);
         const T d = ed::lock_distance(s, e[1]);
         const bool flag = c->gimbal_lock(orient::quat_from_euler(s, e));
@@ -465,10 +475,10 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
-        const EulerAngles<T> e = ed::draw_near_lock<T>(s);
+        const EulerAngles<T> e = ed::draw_near_lock<T>(s, "a");
         ed::tag_lock_distance(s, e[1]);
         const Quat<T> q = orient::quat_from_euler(s, e);
         if (!c->gimbal_lock(q)) {
@@ -508,31 +518,36 @@ void add_euler_laws(Registry& r) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
         namespace m = orient::math;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
         const T p = orient::pi<T>(), bmax(1.47);
-        const auto signed_in = [](const T& lo, const T& hi) {
-          const T v = gen::draw(gen::real_in<T>(lo, hi));
-          return *gen::uniform_int<int>(0, 1) == 1 ? T(-v) : v;
+        const auto signed_in = [](const T& lo, const T& hi, const std::string& name) {
+          const T v = gen::draw(gen::real_in<T>(lo, hi), "|" + name + "|");
+          return *gen::uniform_int<int>(0, 1).as("sign of " + name + " (0 +, 1 -)") == 1 ? T(-v) : v;
         };
-        const bool proved = *gen::uniform_int<int>(0, 1) == 0;
-        const EulerAngles<T> a0{{gen::draw(gen::real_in<T>(T(-p), p)), gen::draw(gen::real_in<T>(T(-bmax), bmax)), gen::draw(gen::real_in<T>(T(-p), p))}};
+        const bool proved =
+            *gen::uniform_int<int>(0, 1).as("class (0 A: outer angles differ, 1 B: all three differ)") == 0;
+        const T a00 = gen::draw(gen::real_in<T>(T(-p), p), "a0[0]");
+        const T a01 = gen::draw(gen::real_in<T>(T(-bmax), bmax), "a0[1]");
+        const T a02 = gen::draw(gen::real_in<T>(T(-p), p), "a0[2]");
+        const EulerAngles<T> a0{{a00, a01, a02}};
         EulerAngles<T> a1 = a0;
         if (proved) {
           RC_TAG("class A: outer angles differ (proved bound)");
-          a1[0] = T(a0[0] + signed_in(T(0.2), T(p / T(2))));
-          a1[2] = T(a0[2] + signed_in(T(0.2), T(p / T(2))));
+          a1[0] = T(a0[0] + signed_in(T(0.2), T(p / T(2)), "a1[0] - a0[0]"));
+          a1[2] = T(a0[2] + signed_in(T(0.2), T(p / T(2)), "a1[2] - a0[2]"));
         } else {
           RC_TAG("class B: all three differ (measured bound)");
-          a1[0] = T(a0[0] + signed_in(T(0.2), p));
-          a1[2] = T(a0[2] + signed_in(T(0.2), p));
+          a1[0] = T(a0[0] + signed_in(T(0.2), p, "a1[0] - a0[0]"));
+          a1[2] = T(a0[2] + signed_in(T(0.2), p, "a1[2] - a0[2]"));
           // The middle angle moves by at least 0.2 towards the side with room (>= 1.47 on one side).
-          const bool up = *gen::uniform_int<int>(0, 1) == 1;
+          const bool up =
+              *gen::uniform_int<int>(0, 1).as("a1[1] moves (0 down, 1 up; the other way without room)") == 1;
           const T room_up = T(bmax - a0[1]), room_down = T(a0[1] + bmax);
           const bool go_up = up ? room_up >= T(0.2) : room_down < T(0.2);
           const T room = go_up ? room_up : room_down;
-          const T step = gen::draw(gen::real_in<T>(T(0.2), room));
+          const T step = gen::draw(gen::real_in<T>(T(0.2), room), "|a1[1] - a0[1]|");
           a1[1] = go_up ? T(a0[1] + step) : T(a0[1] - step);
           RC_PRE(m::abs(T(a1[1] - a0[1])) >= T(0.2) && m::abs(a1[1]) <= bmax);
         }
@@ -579,14 +594,14 @@ void add_euler_laws(Registry& r) {
       [](auto tag, std::size_t index) {
         OC_BACKEND(tag);
         namespace ed = euler_detail;
-        const ed::Conventions<T> cs = BK::euler_conventions();
+        const ed::Conventions<T> cs = bk.euler_conventions();
         const auto* c = &cs[index];
         const EulerSequence s = c->sequence;
-        const EulerAngles<T> a0 = ed::draw_anywhere_or_near_lock<T>(s);
-        const std::size_t i = *gen::uniform_int<std::size_t>(0, 2);
+        const EulerAngles<T> a0 = ed::draw_anywhere_or_near_lock<T>(s, "a0");
+        const std::size_t i = *gen::uniform_int<std::size_t>(0, 2).as("moving angle (0 first, 1 middle, 2 third)");
         RC_TAG(i == 0 ? "first angle moves" : (i == 1 ? "middle angle moves" : "third angle moves"));
         EulerAngles<T> a1 = a0;
-        a1[i] = T(a0[i] + gen::draw(gen::real_in<T>(T(-3), T(3))));
+        a1[i] = T(a0[i] + gen::draw(gen::real_in<T>(T(-3), T(3)), "a1[i] - a0[i]"));
         const Quat<T> q0 = c->to_quat(a0);
         Quat<T> q1 = c->to_quat(a1);
         if (orient::dot(q0, q1) < T(0)) q1 = -q1;

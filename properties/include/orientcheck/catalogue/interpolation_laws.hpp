@@ -21,6 +21,8 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include <orient/interpolate.hpp>
 
@@ -81,10 +83,13 @@ void add_interpolation_laws(Registry& r) {
   if constexpr (!HasInterpolators<B>) {
     r.not_applicable("interp.*", "every interpolation law", "-", "backend has no interpolators");
   } else {
-    for (const Interpolator<T>& m : B::interpolators()) {
+    // Each body fetches its method from the backend it is given (bk's interpolators, recording
+    // into the runner's recorder), by index: the registration's copy records nowhere.
+    const std::vector<Interpolator<T>> methods = backend_with<B>(nullptr).interpolators();
+    for (std::size_t mi = 0; mi < methods.size(); ++mi) {
+      const Interpolator<T>& m = methods[mi];
       const std::string tagname = "[" + m.name + "]";
       const InterpolatorTraits tr = m.traits;
-      const auto fn = m.fn;
       const auto known_fail = [&tr](const char* law_name) {
         return std::find(tr.known_failures.begin(), tr.known_failures.end(), law_name) != tr.known_failures.end();
       };
@@ -93,8 +98,9 @@ void add_interpolation_laws(Registry& r) {
       r.add("interp.endpoint_start" + tagname, "f(p, q, 0) = p as a rotation",
             "16 eps: the weights at t = 0 are 1 and 0 to within a few roundings, then a normalization",
             m.functions,
-            [fn] {
-              const auto [p, q] = *gen::rotation_pair<T>();
+            [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+              const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
               tag_pair(p, q);
               OC_ASSERT(rotations_close(fn(p, q, T(0)), p, ulps<T>(16)));
             },
@@ -102,8 +108,9 @@ void add_interpolation_laws(Registry& r) {
       r.add("interp.endpoint_end" + tagname, "f(p, q, 1) = q as a rotation",
             "16 eps: the weights at t = 1 are 0 and 1 to within a few roundings, then a normalization",
             m.functions,
-            [fn] {
-              const auto [p, q] = *gen::rotation_pair<T>();
+            [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+              const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
               tag_pair(p, q);
               OC_ASSERT(rotations_close(fn(p, q, T(1)), q, ulps<T>(16)));
             },
@@ -113,9 +120,10 @@ void add_interpolation_laws(Registry& r) {
       if (tr.normalizes) {
         r.add("interp.unit" + tagname, "|f(p, q, t)| = 1 for a normalizing method",
               "8 eps: a normalization is a sum of 4 squares, a square root and a product (or division)",
-              m.functions, [fn] {
-                const auto [p, q] = *gen::rotation_pair<T>();
-                const T t = gen::draw(gen::unit_real<T>());
+              m.functions, [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+                const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
                 OC_ASSERT(scalars_close(orient::norm(fn(p, q, t)), T(1), ulps<T>(8), T(1)));
               });
@@ -128,9 +136,10 @@ void add_interpolation_laws(Registry& r) {
             "p . q < 0) times 2/sin(alpha): the plane is then fixed by q - (p . q)p of size sin(alpha), and a "
             "normalization divides by |lerp| >= sin(alpha)/2. Exact antipodes (sin(alpha) < eps) have no plane: "
             "not asserted",
-            m.functions, [fn, tr] {
-              const auto [p, q] = *gen::rotation_pair<T>();
-              const T t = gen::draw(gen::unit_real<T>());
+            m.functions, [mi, tr](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+              const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+              const T t = gen::draw(gen::unit_real<T>(), "t");
               tag_pair(p, q);
               T kappa(1);
               if (!tr.shortest_path && orient::dot(p, q) < T(0)) {
@@ -150,9 +159,10 @@ void add_interpolation_laws(Registry& r) {
         r.add("interp.symmetric" + tagname, "f(p, q, t) = f(q, p, 1 - t) as rotations",
               "32 eps: two evaluations (<= 16 eps each on the short arc; t and 1 - t are both exact for the "
               "generated t = k/2^p)",
-              m.functions, [fn, tr] {
-                const auto [p, q] = *gen::rotation_pair<T>();
-                const T t = gen::draw(gen::unit_real<T>());
+              m.functions, [mi, tr](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+                const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
                 if (!tr.shortest_path && orient::dot(p, q) < T(0)) {
                   RC_TAG("long arc: tolerance scaled by 1/sin(alpha)");
@@ -180,9 +190,11 @@ void add_interpolation_laws(Registry& r) {
             "the 4D angle from p to f(p, q, t) does not decrease as t grows (p taken with the sign of the "
             "method's own start f(p, q, 0): a method may run its path from -p, the same rotation)",
             "16 eps of slack between the two angles: each is computed to ~8 eps", m.functions,
-            [fn] {
-              const auto [p0, q] = *gen::rotation_pair<T>();
-              T t1 = gen::draw(gen::unit_real<T>()), t2 = gen::draw(gen::unit_real<T>());
+            [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+              const auto [p0, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+              T t1 = gen::draw(gen::unit_real<T>(), "t1 (swapped with t2 if larger)");
+              T t2 = gen::draw(gen::unit_real<T>(), "t2 (swapped with t1 if smaller)");
               if (t2 < t1) std::swap(t1, t2);
               tag_pair(p0, q);
               const Quat<T> p = orient::dot(p0, fn(p0, q, T(0))) < T(0) ? -p0 : p0;
@@ -199,9 +211,10 @@ void add_interpolation_laws(Registry& r) {
         r.add("interp.shortest_path" + tagname,
               "f never rotates further from p than q is: angle(p, f(p, q, t)) <= angle(p, q) (the short arc, "
               "also when p . q < 0)",
-              "16 eps: two rotation angles measured to ~8 eps each", m.functions, [fn] {
-                const auto [p, q] = *gen::rotation_pair<T>();
-                const T t = gen::draw(gen::unit_real<T>());
+              "16 eps: two rotation angles measured to ~8 eps each", m.functions, [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+                const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
                 RC_ASSERT(orient::angle_between(p, orient::normalized(fn(p, q, t))) <=
                           T(orient::angle_between(p, q) + ulps<T>(16)));
@@ -214,8 +227,9 @@ void add_interpolation_laws(Registry& r) {
                 "f(p, q, 1/2) is the rotation halfway between p and q: angle(p, f) = angle(p, q)/2 (a symmetric "
                 "method in the plane of p and q must hit the bisector)",
                 "32 eps + 4 eps * angle: the midpoint's direction to 16 eps, and two angle measurements", m.functions,
-                [fn] {
-                  const auto [p, q] = *gen::rotation_pair<T>();
+                [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                  const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                   tag_pair(p, q);
                   const T theta = orient::angle_between(p, q);
                   const T got = orient::angle_between(p, orient::normalized(fn(p, q, T(0.5))));
@@ -225,8 +239,9 @@ void add_interpolation_laws(Registry& r) {
           r.add("interp.long_way_without_shortest_path" + tagname,
                 "without shortest path, interpolating toward q with p . q < 0 takes the long way (the seed's slide "
                 "49): the midpoint is pi - theta/2 from p instead of theta/2",
-                "32 eps + 4 eps * angle, times the long arc's condition number 1/sin(alpha)", m.functions, [fn] {
-                  auto [p, q] = *gen::rotation_pair<T>();
+                "32 eps + 4 eps * angle, times the long arc's condition number 1/sin(alpha)", m.functions, [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                  auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q; q is negated if p . q > 0)");
                   if (orient::dot(p, q) > T(0)) q = -q;  // make the long way the given one
                   tag_pair(p, q);
                   const T s = orient::math::sin(angle4(p, q));
@@ -251,9 +266,10 @@ void add_interpolation_laws(Registry& r) {
                             "to 1e-40; the method's rounding is at most ~16 eps per component"
                           : "64 eps of angle on top of the exact-arithmetic error: at most ~20 rounded steps of "
                             "magnitude <= 1, see the header",
-              m.functions, [fn, ref_fn, tr, exact_claim] {
-                const auto [p, q] = *gen::rotation_pair<T>();
-                const T t = gen::draw(gen::unit_real<T>());
+              m.functions, [mi, ref_fn, tr, exact_claim](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+                const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
                 const bool long_arc = !tr.shortest_path && orient::dot(p, q) < T(0);
                 const T s = orient::math::sin(angle4(p, q));
@@ -291,9 +307,10 @@ void add_interpolation_laws(Registry& r) {
       // ---- exact slerp: constant angular velocity (the seed's slides 8 and 42) ----
       if (tr.exact_slerp && tr.shortest_path) {
         r.add("interp.constant_angular_velocity" + tagname, "angle(p, f(p, q, t)) = t * angle(p, q): equal intervals of angle",
-              "32 eps + 8 eps * angle: the result's rounding (16 eps) and two angle measurements", m.functions, [fn] {
-                const auto [p, q] = *gen::rotation_pair<T>();
-                const T t = gen::draw(gen::unit_real<T>());
+              "32 eps + 8 eps * angle: the result's rounding (16 eps) and two angle measurements", m.functions, [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
+                const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
                 const T theta = orient::angle_between(p, q);
                 const T got = orient::angle_between(p, orient::normalized(fn(p, q, t)));
@@ -303,8 +320,9 @@ void add_interpolation_laws(Registry& r) {
               "slerp(identity, q, 1/2) rotates by half of q's angle about q's axis (the seed's slide 50: use slerp "
               "with the identity, not 0.5 q)",
               "32 eps: slerp's rounding and the axis-angle construction of the expected half rotation", m.functions,
-              [fn] {
-                const Quat<T> q = orient::canonical(*gen::rotation<T>());
+              [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const Quat<T> q = orient::canonical(*gen::rotation<T>().as("q (before canonical)"));
                 tag_rotation(q);
                 const orient::AxisAngle<T> aa = orient::axis_angle_from_quat(q);
                 const Quat<T> half = orient::quat_from_axis_angle(aa.axis, T(aa.angle / T(2)));
@@ -317,8 +335,9 @@ void add_interpolation_laws(Registry& r) {
         r.add("interp.lerp_is_not_unit" + tagname,
               "the halfway lerp of two unit quaternions is shorter than 1: |lerp(p, q, 1/2)| = cos(alpha/2) "
               "(it cuts across the sphere)",
-              "8 eps relative: the blend and the norm", m.functions, [fn] {
-                const auto [p, q] = *gen::rotation_pair<T>();
+              "8 eps relative: the blend and the norm", m.functions, [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 tag_pair(p, q);
                 const T alpha = angle4(p, orient::dot(p, q) < T(0) ? Quat<T>(-q) : q);
                 OC_ASSERT(scalars_close(orient::norm(fn(p, q, T(0.5))), orient::math::cos(T(alpha / T(2))), ulps<T>(8),
@@ -331,8 +350,9 @@ void add_interpolation_laws(Registry& r) {
               "t in [0.4, 0.6] exceeds a fifth of the whole (the seed's slides 9 and 43)",
               "a separation: in exact arithmetic the excess over 0.2 * angle is > 6e-4 rad for 4D angles >= 0.25 "
               "(nlerp's rate at t = 1/2 is 2 tan(alpha/2) > alpha); asserted > 0, far above 32 eps of rounding",
-              m.functions, [fn] {
-                const auto [p, q] = *gen::rotation_pair<T>();
+              m.functions, [mi](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+                const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 tag_pair(p, q);
                 const T alpha = angle4(p, orient::dot(p, q) < T(0) ? Quat<T>(-q) : q);
                 RC_PRE(alpha >= T(0.25));
@@ -351,11 +371,12 @@ void add_interpolation_laws(Registry& r) {
       "after sign alignment, consecutive keys have p_i . p_(i+1) >= 0, and every key is the same rotation as before",
       "exact: only signs change", "align_keyframe_signs", "align_keyframe_signs", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T is the enclosing function's scalar
-        const std::size_t n = *gen::uniform_int<std::size_t>(0, 12);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const std::size_t n = *gen::uniform_int<std::size_t>(0, 12).as("number of keys");
         std::vector<Quat<T>> keys, before;
-        for (std::size_t i = 0; i < n; ++i) keys.push_back(*gen::rotation<T>());
+        for (std::size_t i = 0; i < n; ++i) keys.push_back(*gen::rotation<T>().as("key " + std::to_string(i)));
         before = keys;
-        BK::align_keyframe_signs(keys);
+        bk.align_keyframe_signs(keys);
         for (std::size_t i = 0; i < n; ++i) {
           RC_ASSERT(keys[i] == before[i] || keys[i] == -before[i]);
           if (i > 0) RC_ASSERT(orient::dot(keys[i - 1], keys[i]) >= T(0));

@@ -21,6 +21,9 @@
 // - for Frobenius distances, a 9-entry matrix with entrywise error e is within 3e.
 #pragma once
 
+#include <string>
+#include <utility>
+
 #include <orient/interpolate.hpp>
 #include <orient/quat_matrix.hpp>
 
@@ -78,16 +81,17 @@ void tag_orthogonality(const Mat3<T>& m) {
 /// theta = π − min_deficit·[1, 2^10].
 template <class T>
 std::pair<Quat<T>, Quat<T>> draw_separated_pair(T& theta, const T& min_deficit) {
-  const Quat<T> q0 = *gen::rotation<T>();
-  const Vec3<T> axis = *gen::axis<T>();
-  const bool approach_pi = *rc::gen::arbitrary<bool>();
+  const Quat<T> q0 = *gen::rotation<T>().as("q0");
+  const Vec3<T> axis = *gen::axis<T>().as("axis of q0^-1 q1");
+  const bool approach_pi = *rc::gen::arbitrary<bool>().as("relative angle theta approaches pi");
   const T top = T(orient::pi<T>() - min_deficit);
   if (approach_pi) {
-    const T deficit = min_deficit == T(0) ? gen::draw(gen::tiny_angle<T>())
-                                          : T(min_deficit * gen::draw(gen::log_uniform<T>(0, 10)));
+    const T deficit = min_deficit == T(0)
+                          ? gen::draw(gen::tiny_angle<T>(), "pi - theta")
+                          : T(min_deficit * gen::draw(gen::log_uniform<T>(0, 10), "(pi - theta) / min deficit"));
     theta = T(orient::pi<T>() - deficit);
   } else {
-    theta = gen::draw(gen::real_in<T>(T(0.125), top));
+    theta = gen::draw(gen::real_in<T>(T(0.125), top), "relative angle theta");
   }
   return {q0, orient::normalized(q0 * orient::quat_from_axis_angle(axis, theta))};
 }
@@ -108,9 +112,9 @@ void add_matrix_laws(Registry& r) {
       "entries; 4 eps for the angle's evaluation",
       "to_matrix, from_matrix", "to_matrix, from_matrix", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
-        OC_ASSERT(rotations_close(BK::from_matrix(BK::to_matrix(q)), q, ulps<T>(40)));
+        OC_ASSERT(rotations_close(bk.from_matrix(bk.to_matrix(q)), q, ulps<T>(40)));
       });
   law<HasToMatrix<B> && HasFromMatrix<B>, B>(
       r, "matrix.matrix_roundtrip",
@@ -121,10 +125,10 @@ void add_matrix_laws(Registry& r) {
       "own 4 eps, and 10 eps are left for a non-normalizing from_matrix (|q| = 1 +- 5 eps)",
       "to_matrix, from_matrix", "to_matrix, from_matrix", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q (M = matrix_from_quat(q))");
         tag_rotation(q);
         const Mat3<T> m = orient::matrix_from_quat(q);
-        OC_ASSERT(matrices_close(BK::to_matrix(BK::from_matrix(m)), m, ulps<T>(48)));
+        OC_ASSERT(matrices_close(bk.to_matrix(bk.from_matrix(m)), m, ulps<T>(48)));
       });
   law<HasFromMatrix<B>, B>(
       r, "matrix.from_matrix_is_unit", "from_matrix(M) is a unit quaternion for a rotation matrix M",
@@ -132,9 +136,9 @@ void add_matrix_laws(Registry& r) {
       "the radicand term within 4 eps (header), so |q| = 1 within 15 eps, plus the norm's rounding",
       "from_matrix", "from_matrix", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q (M = matrix_from_quat(q))");
         tag_rotation(q);
-        OC_ASSERT(scalars_close(orient::norm(BK::from_matrix(orient::matrix_from_quat(q))), T(1), ulps<T>(16), T(1)));
+        OC_ASSERT(scalars_close(orient::norm(bk.from_matrix(orient::matrix_from_quat(q))), T(1), ulps<T>(16), T(1)));
       });
   law<HasToMatrix<B> && HasFromMatrix<B>, B>(
       r, "matrix.from_matrix_sign_blind",
@@ -143,9 +147,9 @@ void add_matrix_laws(Registry& r) {
       "80 eps (angle): each side is within 40 eps of q as a rotation (matrix.quat_roundtrip)",
       "to_matrix, from_matrix", "to_matrix, from_matrix", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
-        OC_ASSERT(rotations_close(BK::from_matrix(BK::to_matrix(-q)), BK::from_matrix(BK::to_matrix(q)), ulps<T>(80)));
+        OC_ASSERT(rotations_close(bk.from_matrix(bk.to_matrix(-q)), bk.from_matrix(bk.to_matrix(q)), ulps<T>(80)));
       });
 
   // ---- nearest rotation (Frobenius) ----
@@ -158,9 +162,9 @@ void add_matrix_laws(Registry& r) {
       "U V^T of two computed orthogonal factors (SVD-based libraries) adds the two factors' errors, 16 eps each",
       "nearest_rotation", "nearest_rotation", [](auto tag) {
         OC_BACKEND(tag);
-        const Mat3<T> m = *gen::near_rotation_matrix<T>();
+        const Mat3<T> m = *gen::near_rotation_matrix<T>().as("M");
         matrix_laws_detail::tag_orthogonality(m);
-        OC_ASSERT(matrix_laws_detail::rotation_within(BK::nearest_rotation(m), ulps<T>(32)));
+        OC_ASSERT(matrix_laws_detail::rotation_within(bk.nearest_rotation(m), ulps<T>(32)));
       });
   law<HasNearestRotation<B>, B>(
       r, "matrix.nearest_rotation_fixes_rotations", "nearest_rotation(R) = R for a rotation matrix R",
@@ -170,10 +174,10 @@ void add_matrix_laws(Registry& r) {
       "K and of the eigensolver, ~10 eps, i.e. 20 eps of angle); assembling the matrix adds 4 eps",
       "nearest_rotation", "nearest_rotation", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q (R = matrix_from_quat(q))");
         tag_rotation(q);
         const Mat3<T> m = orient::matrix_from_quat(q);
-        OC_ASSERT(matrices_close(BK::nearest_rotation(m), m, ulps<T>(32)));
+        OC_ASSERT(matrices_close(bk.nearest_rotation(m), m, ulps<T>(32)));
       });
   law<HasNearestRotation<B>, B>(
       r, "matrix.nearest_rotation_removes_symmetric_perturbation",
@@ -187,16 +191,19 @@ void add_matrix_laws(Registry& r) {
       "rounds as in nearest_rotation_fixes_rotations; 1.6 x 10 + 4 + 32 = 52 < 64",
       "nearest_rotation", "nearest_rotation", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
-        const T size = gen::draw(gen::log_uniform<T>(-40, -4));
+        const Quat<T> q = *gen::rotation<T>().as("q (R = matrix_from_quat(q))");
+        const T size = gen::draw(gen::log_uniform<T>(-40, -4), "size of S");
+        // The six distinct entries of the symmetric S, each size times a factor in [-1, 1].
+        constexpr const char* entry[6] = {"S00", "S01", "S02", "S11", "S12", "S22"};
         T e[6];
-        for (T& v : e) v = T(size * T(gen::draw(gen::real_in<T>(T(-1), T(1)))));
+        for (int i = 0; i < 6; ++i)
+          e[i] = T(size * T(gen::draw(gen::real_in<T>(T(-1), T(1)), std::string(entry[i]) + " / size of S")));
         const Mat3<T> s = Mat3<T>::from_rows({e[0], e[1], e[2]}, {e[1], e[3], e[4]}, {e[2], e[4], e[5]});
         const Mat3<T> rot = orient::matrix_from_quat(q);
         const Mat3<T> m = rot * (Mat3<T>::identity() + s);
         tag_rotation(q);
         RC_TAG(size < T(1e-9) ? "perturbation: < 1e-9" : (size < T(1e-3) ? "perturbation: < 1e-3" : "perturbation: >= 1e-3"));
-        OC_ASSERT(matrices_close(BK::nearest_rotation(m), rot, ulps<T>(64)));
+        OC_ASSERT(matrices_close(bk.nearest_rotation(m), rot, ulps<T>(64)));
       });
   law<HasNearestRotation<B>, B>(
       r, "matrix.nearest_rotation_is_nearest",
@@ -210,10 +217,10 @@ void add_matrix_laws(Registry& r) {
       "that is at least as far from M as the exact nearest one; the distances' own rounding is < 1 eps",
       "nearest_rotation", "nearest_rotation", [](auto tag) {
         OC_BACKEND(tag);
-        const Mat3<T> m = *gen::near_rotation_matrix<T>();
+        const Mat3<T> m = *gen::near_rotation_matrix<T>().as("M");
         matrix_laws_detail::tag_orthogonality(m);
         const T tol = ulps<T>(96);
-        const T d = matrix_laws_detail::frobenius_distance(BK::nearest_rotation(m), m);
+        const T d = matrix_laws_detail::frobenius_distance(bk.nearest_rotation(m), m);
         const T d_gram_schmidt = matrix_laws_detail::frobenius_distance(orient::orthonormalized(m), m);
         const T d_shepperd = matrix_laws_detail::frobenius_distance(orient::matrix_from_quat(orient::quat_from_matrix(m)), m);
         RC_CLASSIFY(d_gram_schmidt > T(d + tol), "Gram-Schmidt measurably farther");
@@ -234,9 +241,9 @@ void add_matrix_laws(Registry& r) {
       "conditioned), and a cross product (3 roundings) or a third projection for the last column",
       "orthonormalize", "orthonormalize", [](auto tag) {
         OC_BACKEND(tag);
-        const Mat3<T> m = *gen::near_rotation_matrix<T>();
+        const Mat3<T> m = *gen::near_rotation_matrix<T>().as("M");
         matrix_laws_detail::tag_orthogonality(m);
-        OC_ASSERT(matrix_laws_detail::rotation_within(BK::orthonormalize(m), ulps<T>(16)));
+        OC_ASSERT(matrix_laws_detail::rotation_within(bk.orthonormalize(m), ulps<T>(16)));
       });
   law<HasOrthonormalize<B>, B>(
       r, "matrix.gram_schmidt_fixes_rotations", "orthonormalize(R) = R for a rotation matrix R",
@@ -246,10 +253,10 @@ void add_matrix_laws(Registry& r) {
       "2 by the same 16 eps plus 3 roundings",
       "orthonormalize", "orthonormalize", [](auto tag) {
         OC_BACKEND(tag);
-        const Quat<T> q = *gen::rotation<T>();
+        const Quat<T> q = *gen::rotation<T>().as("q (R = matrix_from_quat(q))");
         tag_rotation(q);
         const Mat3<T> m = orient::matrix_from_quat(q);
-        OC_ASSERT(matrices_close(BK::orthonormalize(m), m, ulps<T>(24)));
+        OC_ASSERT(matrices_close(bk.orthonormalize(m), m, ulps<T>(24)));
       });
   law<HasOrthonormalize<B>, B>(
       r, "matrix.gram_schmidt_keeps_first_column_direction",
@@ -259,10 +266,10 @@ void add_matrix_laws(Registry& r) {
       "within 3 eps (|v|^2 with 5 roundings, the square root halving that, one division)",
       "orthonormalize", "orthonormalize", [](auto tag) {
         OC_BACKEND(tag);
-        const T scale = gen::draw(gen::log_uniform<T>(-20, 20));
-        const Mat3<T> m = scale * *gen::near_rotation_matrix<T>();
+        const T scale = gen::draw(gen::log_uniform<T>(-20, 20), "scale");
+        const Mat3<T> m = scale * *gen::near_rotation_matrix<T>().as("M / scale");
         matrix_laws_detail::tag_orthogonality(T(T(1) / scale) * m);
-        OC_ASSERT(vectors_close(BK::orthonormalize(m).column(0), orient::normalized(m.column(0)), ulps<T>(8), T(1)));
+        OC_ASSERT(vectors_close(bk.orthonormalize(m).column(0), orient::normalized(m.column(0)), ulps<T>(8), T(1)));
       });
 
   // ---- matrix interpolation (slides 13-15) ----
@@ -283,7 +290,7 @@ void add_matrix_laws(Registry& r) {
         RC_TAG(theta == orient::pi<T>() ? "relative angle: pi (H has rank 1)"
                                         : (T(orient::pi<T>() - theta) < T(1e-3) ? "relative angle: near pi"
                                                                                : "relative angle: generic"));
-        const Mat3<T> h = BK::lerp_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), T(0.5));
+        const Mat3<T> h = bk.lerp_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), T(0.5));
         const T sh = orient::math::sin(T(theta / T(2)));
         const T bound = T(sh * sh / T(3));
         const T err = orient::orthogonality_error(h);
@@ -302,8 +309,8 @@ void add_matrix_laws(Registry& r) {
         T theta(0);
         const auto [q0, q1] = matrix_laws_detail::draw_separated_pair<T>(theta, orient::math::ldexp(T(1), -10));
         RC_TAG(T(orient::pi<T>() - theta) < T(1e-2) ? "relative angle: near pi (within 1e-2)" : "relative angle: generic");
-        const Mat3<T> h = BK::lerp_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), T(0.5));
-        OC_ASSERT(matrix_laws_detail::rotation_within(BK::orthonormalize(h), ulps<T>(16)));
+        const Mat3<T> h = bk.lerp_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), T(0.5));
+        OC_ASSERT(matrix_laws_detail::rotation_within(bk.orthonormalize(h), ulps<T>(16)));
       });
   law<HasMatrixInterpolation<B>, B>(
       r, "matrix.matrix_interpolation_is_slerp",
@@ -319,10 +326,10 @@ void add_matrix_laws(Registry& r) {
       "to 8 eps of angle each and the relative rotation is computed to ~40 eps",
       "interpolate_matrices", "interpolate_matrices", [](auto tag) {
         OC_BACKEND(tag);
-        const auto [q0, q1] = *gen::rotation_pair<T>();
-        const T t = gen::draw(gen::unit_real<T>());
+        const auto [q0, q1] = *gen::rotation_pair<T>().as("rotations (q0, q1)");
+        const T t = gen::draw(gen::unit_real<T>(), "t");
         tag_pair(q0, q1);
-        const Mat3<T> got = BK::interpolate_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), t);
+        const Mat3<T> got = bk.interpolate_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), t);
         OC_ASSERT(matrix_laws_detail::rotation_within(got, ulps<T>(48)));
         const T tol = ulps<T>(64);
         const Mat3<T> want = orient::matrix_from_quat(orient::slerp(q0, q1, t, orient::Path::shortest));
@@ -344,11 +351,11 @@ void add_matrix_laws(Registry& r) {
       "is taken; both ways round reach M1, so there is no path ambiguity here)",
       "interpolate_matrices", "interpolate_matrices", [](auto tag) {
         OC_BACKEND(tag);
-        const auto [q0, q1] = *gen::rotation_pair<T>();
+        const auto [q0, q1] = *gen::rotation_pair<T>().as("rotations (q0, q1)");
         tag_pair(q0, q1);
         const Mat3<T> m0 = orient::matrix_from_quat(q0), m1 = orient::matrix_from_quat(q1);
-        OC_ASSERT(matrices_close(BK::interpolate_matrices(m0, m1, T(0)), m0, ulps<T>(64)));
-        OC_ASSERT(matrices_close(BK::interpolate_matrices(m0, m1, T(1)), m1, ulps<T>(64)));
+        OC_ASSERT(matrices_close(bk.interpolate_matrices(m0, m1, T(0)), m0, ulps<T>(64)));
+        OC_ASSERT(matrices_close(bk.interpolate_matrices(m0, m1, T(1)), m1, ulps<T>(64)));
       });
 }
 

@@ -96,12 +96,13 @@ using reference::lift;
 /// The largest generated deviation: 2^-20 ≈ 9.54e-7 (just below 1e-6).
 inline constexpr int kTopExponent = -20;
 
-/// A signed deviation δ with |δ| log-uniform from ε (2^(1 − digits)) up to 2^-20, either sign.
+/// A signed deviation δ with |δ| log-uniform from ε (2^(1 − digits)) up to 2^-20, either sign,
+/// named `name` (two deviations of one law must be told apart: "d0", "d1").
 template <class T>
-T draw_deviation() {
+T draw_deviation(const std::string& name) {
   const int emin = 1 - std::numeric_limits<T>::digits;
-  const T magnitude = gen::draw(gen::log_uniform<T>(emin, kTopExponent));
-  return *rc::gen::arbitrary<bool>() ? T(-magnitude) : magnitude;
+  const T magnitude = gen::draw(gen::log_uniform<T>(emin, kTopExponent), "|" + name + "|");
+  return *rc::gen::arbitrary<bool>().as(name + " < 0") ? T(-magnitude) : magnitude;
 }
 
 /// Tag the size and sign of a measured deviation (of a quaternion's norm, or of a matrix).
@@ -121,9 +122,10 @@ struct NearUnit {
   Ref<T> delta;
 };
 
+/// `name` names the deviation: "d" for q = (1 + d)·u.
 template <class T>
-NearUnit<T> near_unit(const Quat<T>& u) {
-  const T d = draw_deviation<T>();
+NearUnit<T> near_unit(const Quat<T>& u, const std::string& name) {
+  const T d = draw_deviation<T>(name);
   const Quat<T> q = T(T(1) + d) * u;
   return {q, Ref<T>(orient::norm(lift(q)) - Ref<T>(1))};
 }
@@ -135,13 +137,16 @@ Ref<T> allowance(double k, double c, const Ref<T>& delta) {
 }
 
 /// A rotation matrix perturbed entry-wise by up to η (log-uniform in [ε, 2^-20]), each entry by
-/// its own multiple of η in [−1, 1]: not orthogonal, as after accumulated rounding.
+/// its own multiple of η in [−1, 1]: not orthogonal, as after accumulated rounding. M = R + η·E,
+/// the draws named "eta" and "E(i, j)".
 template <class T>
 Mat3<T> draw_near_orthonormal(const Quat<T>& q) {
-  const T eta = gen::draw(gen::log_uniform<T>(1 - std::numeric_limits<T>::digits, kTopExponent));
+  const T eta = gen::draw(gen::log_uniform<T>(1 - std::numeric_limits<T>::digits, kTopExponent), "eta (M = R + eta E)");
   Mat3<T> m = orient::matrix_from_quat(q);
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = T(m(i, j) + eta * gen::draw(gen::real_in<T>(T(-1), T(1))));
+    for (int j = 0; j < 3; ++j)
+      m(i, j) = T(m(i, j) + eta * gen::draw(gen::real_in<T>(T(-1), T(1)),
+                                            "E(" + std::to_string(i) + ", " + std::to_string(j) + ")"));
   return m;
 }
 
@@ -195,12 +200,13 @@ void add_robustness_laws(Registry& r) {
       "R p + (|q|^2 - 1)(R p - p), off by (4|d| + 2d^2)|p| <= 5|d||p| (a conjugate sandwich: 2|d||p|)",
       "rotate", "rotate", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const Quat<T> u = *gen::rotation<T>();
-        const Vec3<T> p = *gen::vector<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
+        const Vec3<T> p = *gen::vector<T>().as("p");
         tag_rotation(u);
-        const auto [q, delta] = rd::near_unit(u);
+        const auto [q, delta] = rd::near_unit(u, "d");
         rd::tag_deviation<T>("deviation", delta);
-        const Vec3<T> got = BK::rotate(q, p);
+        const Vec3<T> got = bk.rotate(q, p);
         const Vec3<R> want = orient::rotate_sandwich(lift(q), lift(p));
         const R tol = rd::allowance<T>(8, 5, delta);
         OC_ASSERT(vectors_close(lift(got), want, tol, orient::norm(lift(p))));
@@ -213,12 +219,13 @@ void add_robustness_laws(Registry& r) {
       "(the form w^2 + x^2 - y^2 - z^2 is |q|^2 R, off by 2|d|)",
       "to_matrix", "to_matrix", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const Quat<T> u = *gen::rotation<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         tag_rotation(u);
-        const auto [q, delta] = rd::near_unit(u);
+        const auto [q, delta] = rd::near_unit(u, "d");
         rd::tag_deviation<T>("deviation", delta);
         const Mat3<R> want = orient::matrix_from_quat(orient::normalized(lift(q)));
-        OC_ASSERT(matrices_close(lift(BK::to_matrix(q)), want, rd::allowance<T>(4, 5, delta)));
+        OC_ASSERT(matrices_close(lift(bk.to_matrix(q)), want, rd::allowance<T>(4, 5, delta)));
       });
   law<HasToAxisAngle<B>, B>(
       r, "robust.to_axis_angle",
@@ -232,11 +239,12 @@ void add_robustness_laws(Registry& r) {
       "whole angle, up to 2 sqrt(2|d|): fails",
       "to_axis_angle", "to_axis_angle", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const Quat<T> u = *gen::rotation<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         tag_rotation(u);
-        const auto [q, delta] = rd::near_unit(u);
+        const auto [q, delta] = rd::near_unit(u, "d");
         rd::tag_deviation<T>("deviation", delta);
-        const AxisAngle<T> got = BK::to_axis_angle(q);
+        const AxisAngle<T> got = bk.to_axis_angle(q);
         if (!(orient::math::isfinite(got.angle) && orient::isfinite(got.axis)))
           RC_FAIL("non-finite axis-angle: axis " + exact(got.axis) + ", angle " + exact(got.angle));
         const Vec3<R> axis = lift(got.axis);
@@ -256,11 +264,12 @@ void add_robustness_laws(Registry& r) {
       "v/|v| is exact)",
       "to_rotation_vector", "to_rotation_vector", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const Quat<T> u = *gen::rotation<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         tag_rotation(u);
-        const auto [q, delta] = rd::near_unit(u);
+        const auto [q, delta] = rd::near_unit(u, "d");
         rd::tag_deviation<T>("deviation", delta);
-        const Vec3<T> got = BK::to_rotation_vector(q);
+        const Vec3<T> got = bk.to_rotation_vector(q);
         if (!orient::isfinite(got)) RC_FAIL("non-finite rotation vector " + exact(got));
         rd::require_rotation(orient::quat_from_rotation_vector(lift(got)), orient::normalized(lift(q)),
                              rd::allowance<T>(32, 5, delta), "rotation vector " + exact(got));
@@ -274,12 +283,13 @@ void add_robustness_laws(Registry& r) {
       "(1 + d0)(1 + d1) - 1 exactly, plus the product's rounding",
       "multiply", "multiply", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const auto [u0, u1] = *gen::rotation_pair<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const auto [u0, u1] = *gen::rotation_pair<T>().as("rotations (u0, u1); q_i = (1 + d_i) u_i");
         tag_pair(u0, u1);
-        const auto [q0, d0] = rd::near_unit(u0);
-        const auto [q1, d1] = rd::near_unit(u1);
+        const auto [q0, d0] = rd::near_unit(u0, "d0");
+        const auto [q1, d1] = rd::near_unit(u1, "d1");
         rd::tag_deviation<T>("deviation of q0", d0);
-        const Quat<T> got = BK::multiply(q1, q0);
+        const Quat<T> got = bk.multiply(q1, q0);
         const Quat<R> want = orient::normalized(lift(q1)) * orient::normalized(lift(q0));
         rd::require_rotation(lift(got), want, R(ulps<T>(16)), "q1 * q0");
         const R tol = R(R(ulps<T>(16)) + orient::math::abs(d0) + orient::math::abs(d1) + orient::math::abs(R(d0 * d1)));
@@ -291,17 +301,17 @@ void add_robustness_laws(Registry& r) {
     r.not_applicable("robust.euler_from_quat", "Euler from_quat of a near-unit quaternion, per convention", "-",
                      "backend has no euler_conventions");
   } else {
-    const std::vector<EulerConvention<T>> conventions = B::euler_conventions();
+    const std::vector<EulerConvention<T>> conventions = backend_with<B>(nullptr).euler_conventions();
     std::map<std::string, int> seen;
     bool any = false;
-    for (const EulerConvention<T>& c : conventions) {
+    for (std::size_t ci = 0; ci < conventions.size(); ++ci) {
+      const EulerConvention<T>& c = conventions[ci];
       if (!c.from_quat) continue;
       any = true;
       const std::string name(orient::name(c.sequence));
       const int k = ++seen[name];
       const std::string label = name + (k > 1 ? " #" + std::to_string(k) : "");
       const EulerSequence s = c.sequence;
-      const auto from_quat = c.from_quat;
       const std::string functions = c.functions;
       r.add("robust.euler_from_quat[" + label + "]",
             "from_quat(q) for a quaternion of norm 1 + d gives angles of the rotation normalized(q) (orient's "
@@ -311,9 +321,11 @@ void add_robustness_laws(Registry& r) {
             "I + |q|^2 (R - I), whose entries are within 4|d| of R's, moves each of its three atan2 pairs by "
             "<= sqrt(2) 4|d|, so the reproduced rotation by <= 17|d| (observed 5.7|d|). An asin of a lock entry "
             "pushed past 1 and clamped is off by up to 2 sqrt(|d|): fails",
-            functions, [from_quat, s, label] {
-              const Quat<T> u = euler_detail::draw_rotation_for<T>(s);
-              const auto [q, delta] = rd::near_unit(u);
+            functions, [ci, s, label](Trace* rec) {
+              // The convention of the backend the runner gives (recording), by index.
+              const auto from_quat = backend_with<B>(rec).euler_conventions()[ci].from_quat;
+              const Quat<T> u = euler_detail::draw_rotation_for<T>(s, "u");
+              const auto [q, delta] = rd::near_unit(u, "d");
               rd::tag_deviation<T>("deviation", delta);
               const EulerAngles<T> got = from_quat(q);
               if (!(orient::math::isfinite(got[0]) && orient::math::isfinite(got[1]) && orient::math::isfinite(got[2])))
@@ -333,8 +345,9 @@ void add_robustness_laws(Registry& r) {
     r.not_applicable("robust.interpolate", "interpolation of near-unit quaternions, per method", "-",
                      "backend has no interpolators");
   } else {
-    for (const Interpolator<T>& m : B::interpolators()) {
-      const auto fn = m.fn;
+    const std::vector<Interpolator<T>> methods = backend_with<B>(nullptr).interpolators();
+    for (std::size_t mi = 0; mi < methods.size(); ++mi) {
+      const Interpolator<T>& m = methods[mi];
       const InterpolatorTraits tr = m.traits;
       r.add("robust.interpolate[" + m.name + "]",
             "f(p', q', t) for p', q' of norms 1 + dp, 1 + dq is f(p, q, t) of the normalized p, q as a rotation, to "
@@ -347,12 +360,13 @@ void add_robustness_laws(Registry& r) {
             "4 = twice that sum. On the long arc (no shortest path, p . q < 0) times 2/sin(alpha), as interp.in_plane; "
             "exact antipodes are not asserted. Where p . q is within 8 eps of 0 either arc is shortest: f toward q and "
             "toward -q are both accepted (through q moved by 16 eps along +p and -p, 64 eps more)",
-            m.functions, [fn, tr] {
-              const auto [pu, qu] = *gen::rotation_pair<T>();
-              const T t = gen::draw(gen::unit_real<T>());
+            m.functions, [mi, tr](Trace* rec) {
+              const auto fn = method_fn<B>(rec, mi);
+              const auto [pu, qu] = *gen::rotation_pair<T>().as("keys (p, q); p' = (1 + dp) p, q' = (1 + dq) q");
+              const T t = gen::draw(gen::unit_real<T>(), "t");
               tag_pair(pu, qu);
-              const auto [p1, dp] = rd::near_unit(pu);
-              const auto [q1, dq] = rd::near_unit(qu);
+              const auto [p1, dp] = rd::near_unit(pu, "dp");
+              const auto [q1, dq] = rd::near_unit(qu, "dq");
               rd::tag_deviation<T>("deviation of p", dp);
               // The rotations the inputs stand for, normalized exactly and rounded once.
               const Quat<T> p = reference::round<T>(orient::normalized(lift(p1)));
@@ -402,13 +416,14 @@ void add_robustness_laws(Registry& r) {
       "by <= 6.3 d (observed 3.2 d) and the norm by <= 3.2 d (observed 1.5 d)",
       "from_matrix", "from_matrix", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const Quat<T> u = *gen::rotation<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const Quat<T> u = *gen::rotation<T>().as("u (R = matrix_from_quat(u))");
         tag_rotation(u);
         const Mat3<T> m = rd::draw_near_orthonormal(u);
         const Quat<R> nq = orient::nearest_rotation_quat(lift(m));
         const R dm = rd::max_entry_distance(lift(m), orient::matrix_from_quat(nq));
         rd::tag_deviation<T>("matrix deviation", dm);
-        const Quat<T> got = BK::from_matrix(m);
+        const Quat<T> got = bk.from_matrix(m);
         rd::require_rotation(lift(got), nq, rd::allowance<T>(40, 8, dm), "from_matrix");
         rd::require_norm<T>(orient::norm(lift(got)), R(1), rd::allowance<T>(16, 4, dm), "from_matrix");
       });
@@ -422,13 +437,14 @@ void add_robustness_laws(Registry& r) {
       "<= 12.1 d (observed 1.6 d)",
       "orthonormalize", "orthonormalize", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        const Quat<T> u = *gen::rotation<T>();
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        const Quat<T> u = *gen::rotation<T>().as("u (R = matrix_from_quat(u))");
         tag_rotation(u);
         const Mat3<T> m = rd::draw_near_orthonormal(u);
         const Mat3<R> n = orient::nearest_rotation(lift(m));
         const R dm = rd::max_entry_distance(lift(m), n);
         rd::tag_deviation<T>("matrix deviation", dm);
-        OC_ASSERT(matrices_close(lift(BK::orthonormalize(m)), n, rd::allowance<T>(24, 16, dm)));
+        OC_ASSERT(matrices_close(lift(bk.orthonormalize(m)), n, rd::allowance<T>(24, 16, dm)));
       });
 }
 

@@ -11,6 +11,8 @@
 // its rotation as a product (4ε) renormalized (2ε), whose error the rotation of a point doubles.
 #pragma once
 
+#include <string>
+
 #include <orient/quat.hpp>
 #include <orient/transform.hpp>
 
@@ -25,16 +27,17 @@ namespace orientcheck {
 namespace transform_laws_detail {
 
 /// The transform generator, drawn part by part inside a property (so each part appears in the
-/// counterexample, printed exactly; there is no showValue for Transform): translation
+/// counterexample, printed exactly and named "<name>.translation" and so on, which tells a from b;
+/// there is no showValue for Transform): translation
 /// gen::vector (lengths 2^-20 .. 2^20, exact axes), rotation gen::rotation (uniform with the near
 /// identity, near π and exact-axis classes), scale log-uniform in [2^-4, 2^4) (four binades each
 /// way, so 1/s and products of scales stay tame while rounding of the scale is exercised).
 template <class T>
-Transform<T> draw_transform() {
+Transform<T> draw_transform(const std::string& name) {
   Transform<T> a;
-  a.translation = *gen::vector<T>();
-  a.rotation = *gen::rotation<T>();
-  a.scale = gen::draw(gen::log_uniform<T>(-4, 4));
+  a.translation = *gen::vector<T>().as(name + ".translation");
+  a.rotation = *gen::rotation<T>().as(name + ".rotation");
+  a.scale = gen::draw(gen::log_uniform<T>(-4, 4), name + ".scale");
   return a;
 }
 
@@ -59,13 +62,13 @@ void add_transform_laws(Registry& r) {
       "(6 eps, doubled on the point), 2 x 11 + 11 + 12 = 45",
       "transform_compose, transform_apply", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>(), b = d::draw_transform<T>();
-        const Vec3<T> p = *gen::vector<T>();
+        const Transform<T> a = d::draw_transform<T>("a"), b = d::draw_transform<T>("b");
+        const Vec3<T> p = *gen::vector<T>().as("p");
         d::tag_transform(a);
         const T floor = T(orient::norm(a.translation) +
                           a.scale * T(orient::norm(b.translation) + b.scale * orient::norm(p)));
-        OC_ASSERT(vectors_close(BK::transform_apply(BK::transform_compose(a, b), p),
-                                BK::transform_apply(a, BK::transform_apply(b, p)), ulps<T>(48), floor));
+        OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(a, b), p),
+                                bk.transform_apply(a, bk.transform_apply(b, p)), ulps<T>(48), floor));
       });
   law<HasTransforms<B>, B>(
       r, "transform.inverse_left", "compose(inverse(a), a) acts as the identity on points",
@@ -75,11 +78,11 @@ void add_transform_laws(Registry& r) {
       "rotation r_a^-1 r_a and the eps of its scale (1/s_a) s_a",
       "transform_inverse, transform_compose, transform_apply", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>();
-        const Vec3<T> p = *gen::vector<T>();
+        const Transform<T> a = d::draw_transform<T>("a");
+        const Vec3<T> p = *gen::vector<T>().as("p");
         d::tag_transform(a);
         const T floor = T(orient::norm(p) + orient::norm(a.translation) / a.scale);
-        OC_ASSERT(vectors_close(BK::transform_apply(BK::transform_compose(BK::transform_inverse(a), a), p), p,
+        OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(bk.transform_inverse(a), a), p), p,
                                 ulps<T>(48), floor));
       });
   law<HasTransforms<B>, B>(
@@ -89,11 +92,11 @@ void add_transform_laws(Registry& r) {
       "application 11 eps more; applying the composite to p costs as in inverse_left",
       "transform_inverse, transform_compose, transform_apply", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>();
-        const Vec3<T> p = *gen::vector<T>();
+        const Transform<T> a = d::draw_transform<T>("a");
+        const Vec3<T> p = *gen::vector<T>().as("p");
         d::tag_transform(a);
         const T floor = T(orient::norm(p) + orient::norm(a.translation));
-        OC_ASSERT(vectors_close(BK::transform_apply(BK::transform_compose(a, BK::transform_inverse(a)), p), p,
+        OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(a, bk.transform_inverse(a)), p), p,
                                 ulps<T>(48), floor));
       });
   law<HasTransforms<B>, B>(
@@ -104,14 +107,14 @@ void add_transform_laws(Registry& r) {
       "each) and one application of the result, about 2 x 11 + 2 x 12 + 11 = 57 eps of the floor",
       "transform_compose, transform_apply", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>(), b = d::draw_transform<T>(), c = d::draw_transform<T>();
-        const Vec3<T> p = *gen::vector<T>();
+        const Transform<T> a = d::draw_transform<T>("a"), b = d::draw_transform<T>("b"), c = d::draw_transform<T>("c");
+        const Vec3<T> p = *gen::vector<T>().as("p");
         d::tag_transform(a);
         const T floor = T(orient::norm(a.translation) +
                           a.scale * T(orient::norm(b.translation) +
                                       b.scale * T(orient::norm(c.translation) + c.scale * orient::norm(p))));
-        OC_ASSERT(vectors_close(BK::transform_apply(BK::transform_compose(BK::transform_compose(a, b), c), p),
-                                BK::transform_apply(BK::transform_compose(a, BK::transform_compose(b, c)), p),
+        OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(bk.transform_compose(a, b), c), p),
+                                bk.transform_apply(bk.transform_compose(a, bk.transform_compose(b, c)), p),
                                 ulps<T>(64), floor));
       });
   law<HasTransforms<B>, B>(
@@ -123,11 +126,11 @@ void add_transform_laws(Registry& r) {
       "for the reference)",
       "transform_compose", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>(), b = d::draw_transform<T>();
+        const Transform<T> a = d::draw_transform<T>("a"), b = d::draw_transform<T>("b");
         d::tag_transform(a);
         const Vec3<T> want = a.scale * orient::rotate(a.rotation, b.translation) + a.translation;
         const T floor = T(orient::norm(a.translation) + a.scale * orient::norm(b.translation));
-        OC_ASSERT(vectors_close(BK::transform_compose(a, b).translation, want, ulps<T>(24), floor));
+        OC_ASSERT(vectors_close(bk.transform_compose(a, b).translation, want, ulps<T>(24), floor));
       });
   law<HasTransforms<B>, B>(
       r, "transform.compose_rotation_and_scale",
@@ -137,9 +140,9 @@ void add_transform_laws(Registry& r) {
       "scale: one rounded product each side",
       "transform_compose", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>(), b = d::draw_transform<T>();
+        const Transform<T> a = d::draw_transform<T>("a"), b = d::draw_transform<T>("b");
         d::tag_transform(a);
-        const Transform<T> c = BK::transform_compose(a, b);
+        const Transform<T> c = bk.transform_compose(a, b);
         OC_ASSERT(rotations_close(c.rotation, a.rotation * b.rotation, ulps<T>(16)));
         OC_ASSERT(scalars_close(c.scale, T(a.scale * b.scale), ulps<T>(2), T(0)));
       });
@@ -152,15 +155,15 @@ void add_transform_laws(Registry& r) {
       "possibly different evaluations (11 eps each)",
       "transform_compose, transform_apply", "transforms", [](auto tag) {
         OC_BACKEND(tag);
-        const Transform<T> a = d::draw_transform<T>();
-        const Vec3<T> p = *gen::vector<T>();
+        const Transform<T> a = d::draw_transform<T>("a");
+        const Vec3<T> p = *gen::vector<T>().as("p");
         d::tag_transform(a);
         const Transform<T> id = Transform<T>::identity();
-        OC_ASSERT(vectors_close(BK::transform_apply(id, p), p, ulps<T>(2), orient::norm(p)));
-        const Vec3<T> want = BK::transform_apply(a, p);
+        OC_ASSERT(vectors_close(bk.transform_apply(id, p), p, ulps<T>(2), orient::norm(p)));
+        const Vec3<T> want = bk.transform_apply(a, p);
         const T floor = T(a.scale * orient::norm(p) + orient::norm(a.translation));
-        OC_ASSERT(vectors_close(BK::transform_apply(BK::transform_compose(id, a), p), want, ulps<T>(24), floor));
-        OC_ASSERT(vectors_close(BK::transform_apply(BK::transform_compose(a, id), p), want, ulps<T>(24), floor));
+        OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(id, a), p), want, ulps<T>(24), floor));
+        OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(a, id), p), want, ulps<T>(24), floor));
       });
 }
 

@@ -70,9 +70,9 @@ void add_two_vector_laws(Registry& r) {
       "once the bisector is corrected near antiparallel (two_vectors.hpp)",
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
-        const auto [a, b] = *gen::vector_pair<T>();
+        const auto [a, b] = *gen::vector_pair<T>().as("vectors (a, b)");
         tag_vector_pair(a, b);
-        const Quat<T> q = orient::normalized(BK::rotation_between(a, b));
+        const Quat<T> q = orient::normalized(bk.rotation_between(a, b));
         OC_ASSERT(vectors_close(orient::rotate(q, orient::normalized(a)), orient::normalized(b), ulps<T>(32), T(1)));
       });
   law<HasRotationBetween<B>, B>(
@@ -88,9 +88,9 @@ void add_two_vector_laws(Registry& r) {
       "parallel |v| -> 0, near antiparallel it turns by eps/(pi - angle) within the plane orthogonal to a)",
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
-        const auto [a, b] = *gen::vector_pair<T>();
+        const auto [a, b] = *gen::vector_pair<T>().as("vectors (a, b)");
         tag_vector_pair(a, b);
-        const Quat<T> q = orient::normalized(BK::rotation_between(a, b));
+        const Quat<T> q = orient::normalized(bk.rotation_between(a, b));
         const Vec3<T> u = orient::normalized(a), v = orient::normalized(b);
         const T tol = ulps<T>(16);
         const T du = orient::math::abs(orient::dot(q.vec(), u)), dv = orient::math::abs(orient::dot(q.vec(), v));
@@ -105,9 +105,9 @@ void add_two_vector_laws(Registry& r) {
       "which Melax's is not near antiparallel (s -> 0 divides the rounding of a x b)",
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
-        const auto [a, b] = *gen::vector_pair<T>();
+        const auto [a, b] = *gen::vector_pair<T>().as("vectors (a, b)");
         tag_vector_pair(a, b);
-        OC_ASSERT(scalars_close(orient::norm(BK::rotation_between(a, b)), T(1), ulps<T>(8), T(1)));
+        OC_ASSERT(scalars_close(orient::norm(bk.rotation_between(a, b)), T(1), ulps<T>(8), T(1)));
       });
   law<HasRotationBetween<B>, B>(
       r, "two_vectors.antiparallel_defined",
@@ -120,11 +120,11 @@ void add_two_vector_laws(Registry& r) {
       "rotating a unit vector by pi about it is the closed form's 8 eps doubled by the 4 eps in q",
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
-        const Vec3<T> a = *gen::vector<T>();
-        const int k = *gen::uniform_int<int>(-10, 10);
+        const Vec3<T> a = *gen::vector<T>().as("a");
+        const int k = *gen::uniform_int<int>(-10, 10).as("k (b = -2^k a)");
         const Vec3<T> b = T(-d::power_of_two<T>(k)) * a;
         d::tag_axis_class(a);
-        const Quat<T> q = orient::normalized(BK::rotation_between(a, b));
+        const Quat<T> q = orient::normalized(bk.rotation_between(a, b));
         const Vec3<T> u = orient::normalized(a);
         const T tol = ulps<T>(8);
         OC_ASSERT(scalars_close(orient::rotation_angle(q), orient::pi<T>(), tol, T(1)));
@@ -141,13 +141,13 @@ void add_two_vector_laws(Registry& r) {
       "half-way vector, ~a) carries 3 eps of absolute rounding, which the angle 2|v| doubles",
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
-        const Vec3<T> a = *gen::vector<T>();
-        const T k = gen::draw(gen::log_uniform<T>(-20, 20));
+        const Vec3<T> a = *gen::vector<T>().as("a");
+        const T k = gen::draw(gen::log_uniform<T>(-20, 20), "k (b = k a)");
         d::tag_axis_class(a);
         const Vec3<T> b = k * a;
         RC_CLASSIFY(orient::norm(orient::cross(orient::normalized(a), orient::normalized(b))) == T(0),
                     "directions exactly equal after rounding");
-        OC_ASSERT(rotations_close(BK::rotation_between(a, b), Quat<T>::identity(), ulps<T>(16)));
+        OC_ASSERT(rotations_close(bk.rotation_between(a, b), Quat<T>::identity(), ulps<T>(16)));
       });
   law<HasRotationBetween<B>, B>(
       r, "two_vectors.scale_invariant",
@@ -164,11 +164,12 @@ void add_two_vector_laws(Registry& r) {
       "is a right answer)",
       "rotation_between", "rotation_between", [](auto tag) {
         OC_BACKEND(tag);
-        const auto [a, b] = *gen::vector_pair<T>();
-        const int j = *gen::uniform_int<int>(-6, 6), k = *gen::uniform_int<int>(-6, 6);
+        const auto [a, b] = *gen::vector_pair<T>().as("vectors (a, b)");
+        const int j = *gen::uniform_int<int>(-6, 6).as("j (a scaled by 2^j)");
+        const int k = *gen::uniform_int<int>(-6, 6).as("k (b scaled by 2^k)");
         tag_vector_pair(a, b);
-        const Quat<T> q = BK::rotation_between(a, b);
-        const Quat<T> qs = BK::rotation_between(d::power_of_two<T>(j) * a, d::power_of_two<T>(k) * b);
+        const Quat<T> q = bk.rotation_between(a, b);
+        const Quat<T> qs = bk.rotation_between(d::power_of_two<T>(j) * a, d::power_of_two<T>(k) * b);
         RC_CLASSIFY(q == qs, "bit-identical");
         const T tol = ulps<T>(8);
         OC_ASSERT(scalars_close(orient::rotation_angle(orient::normalized(qs)), orient::rotation_angle(orient::normalized(q)),
