@@ -407,7 +407,10 @@ bool documented_bad_input(const TraceEntry& e) { return e.measure == "documented
 
 /// What the call should have returned: orient's answer in MPFR, or the library's documented result.
 std::string expected_text(const TraceEntry& e) {
-  if (documented_bad_input(e)) return "the library documents " + e.expected;
+  if (documented_bad_input(e)) {
+    const std::string prefix = "documented: ";  // record_documented_bad_input's wording
+    return "the library documents " + (e.expected.rfind(prefix, 0) == 0 ? e.expected.substr(prefix.size()) : e.expected);
+  }
   return "orient in MPFR " + (e.expected.empty() ? std::string("(none)") : e.expected);
 }
 
