@@ -82,6 +82,32 @@ add_test(NAME accuracy_merge_rejects_malformed
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
 set_tests_properties(accuracy_merge_rejects_malformed PROPERTIES LABELS accuracy)
 
+# Reliability (label reliability, issue 13): each test reproduces one defect of the CLI under bad
+# input or faults, named after it.
+add_executable(output_files_test tests/output_files_test.cpp)
+target_include_directories(output_files_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(output_files_test PRIVATE GTest::gtest_main orientcheck_warnings)
+gtest_discover_tests(output_files_test PROPERTIES LABELS reliability)
+foreach(bad IN ITEMS "threads_2147483647_aborted;--threads;2147483647"
+                     "grid_50000_by_50000_overflowed_int;--study;approximation;--grid;50000;--grid-t;50000"
+                     "grid_100000_by_20000_asked_for_48_GB;--study;approximation;--grid;100000;--grid-t;20000")
+  list(POP_FRONT bad name)
+  add_test(NAME reliability_accuracy_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;${bad};--json;${CMAKE_CURRENT_BINARY_DIR}/never.json"
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
+  set_tests_properties(reliability_accuracy_${name} PROPERTIES LABELS reliability)
+endforeach()
+add_test(NAME reliability_accuracy_failed_csv_replaced_the_json
+  COMMAND ${CMAKE_COMMAND} -DPREVIOUS=${CMAKE_CURRENT_BINARY_DIR}/reliability-acc/prev.json
+          "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;--study;approximation;--methods;nlerp;--grid;4;--grid-t;2;--json;${CMAKE_CURRENT_BINARY_DIR}/reliability-acc/prev.json;--csv;/proc/no-such-dir/x.csv"
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNothingReplaced.cmake)
+set_tests_properties(reliability_accuracy_failed_csv_replaced_the_json PROPERTIES LABELS reliability)
+add_test(NAME reliability_conformance_failed_markdown_replaced_the_json
+  COMMAND ${CMAKE_COMMAND} -DPREVIOUS=${CMAKE_CURRENT_BINARY_DIR}/reliability-conf/prev.json
+          "-DCOMMAND=$<TARGET_FILE:orientcheck>;conformance;--libraries;orient;--precisions;float;--properties;double_cover.rotate;--cases;5;--repro-dir;-;--json;${CMAKE_CURRENT_BINARY_DIR}/reliability-conf/prev.json;--markdown;/proc/no-such-dir/x.md"
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNothingReplaced.cmake)
+set_tests_properties(reliability_conformance_failed_markdown_replaced_the_json PROPERTIES LABELS reliability)
+
 # Standalone reproduction programs of the conformance findings (cli/repro.hpp): the generator
 # (templates in cli/repro/), compiled with the compiler and library flags found here
 # (cli/repro/flags.cmake → repro_flags.hpp). Its test compiles and runs a few repros (label

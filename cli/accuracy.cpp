@@ -1,7 +1,7 @@
 // cli/accuracy.cpp — `orientcheck accuracy` and `orientcheck accuracy merge` (accuracy/README.md
 // documents the metrics and the JSON schema).
 #include "accuracy.hpp"
-#include "write_file.hpp"
+#include "output_files.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -251,10 +251,15 @@ std::string csv_of(const json& results) {
 int emit(const AccuracyOptions& o, const json& doc) {
   // Compact: the exact state (histograms of every metric) makes an indented file ~3x larger
   // (16 MB for the default run); the CSV and the study report are the human-readable forms.
+  // The JSON and the CSV are committed together (output_files.hpp): a run that cannot write one
+  // of them replaces neither, and prints nothing to stdout.
   const std::string text = doc.dump() + "\n";
-  if (o.json_path.empty() || o.json_path == "-") std::cout << text;
-  else if (!write_atomically(o.json_path, text, "orientcheck accuracy")) return 2;
-  if (!o.csv_path.empty() && !write_atomically(o.csv_path, csv_of(doc["results"]), "orientcheck accuracy")) return 2;
+  const bool to_stdout = o.json_path.empty() || o.json_path == "-";
+  OutputSet out("orientcheck accuracy");
+  if (!to_stdout) out.add(o.json_path, text);
+  if (!o.csv_path.empty()) out.add(o.csv_path, csv_of(doc["results"]));
+  if (!out.commit()) return 2;
+  if (to_stdout) std::cout << text;
   return 0;
 }
 
@@ -445,6 +450,17 @@ int run_accuracy(AccuracyOptions o) {
       std::cerr << "orientcheck accuracy: unknown study '" << s << "' (approximation, rounding, search, drift)\n";
       return 2;
     }
+  // The approximation grid keeps three doubles per cell (24 bytes): bounded at 5e7 cells (1.2 GB),
+  // 100x the --full grid (1064 x 513 cells), so a typo cannot ask for tens of GB.
+  if (std::find(o.studies.begin(), o.studies.end(), "approximation") != o.studies.end()) {
+    const std::uint64_t cells = static_cast<std::uint64_t>(o.grid_alphas + 40) * static_cast<std::uint64_t>(o.grid_ts + 1);
+    if (cells > 50'000'000u) {
+      std::cerr << fmt::format("orientcheck accuracy: --grid {} --grid-t {} is a grid of {} cells ({:.1f} GB); at most 5e7 "
+                               "cells (1.2 GB)\n",
+                               o.grid_alphas, o.grid_ts, cells, static_cast<double>(cells) * 24 / 1e9);
+      return 2;
+    }
+  }
   int shard = 0, shards = 1;
   if (std::sscanf(o.shard.c_str(), "%d/%d", &shard, &shards) != 2 || shards < 1 || shard < 0 || shard >= shards) {
     std::cerr << "orientcheck accuracy: --shard must be i/N with 0 <= i < N, got '" << o.shard << "'\n";
@@ -586,9 +602,11 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "Seed of the samples")->capture_default_str();
-  sub->add_option("--threads", o->threads, "Threads (0: every core); results do not depend on it")
+  // At most 1024 threads: each holds its own accumulators (allocated up front), and more threads
+  // than that only cost memory on any machine this runs on.
+  sub->add_option("--threads", o->threads, "Threads (0: every core, at most 1024); results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024).description("an integer from 0 to 1024"));
   sub->add_option("--shard", o->shard, "i/N: compute the i-th of N interleaved parts (merge them with 'merge')")
       ->capture_default_str();
   sub->add_option("--grid", o->grid_alphas, "Uniform angles of the approximation grid")->capture_default_str()->check(CLI::Range(4, 100000));

@@ -11,7 +11,7 @@
 #include "bad_input_survey.hpp"
 #include "rapidcheck_configuration.hpp"
 #include "repro.hpp"
-#include "write_file.hpp"
+#include "output_files.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -951,9 +951,12 @@ int run_conformance(const ConformanceOptions& o) {
   ConformanceOptions ro = o;
   if (no_dir && ro.repro_dir.empty()) ro.repro_dir = "-";
   if (!write_repros(ro, findings)) return 2;
-  if (json_path != "-" && !write_atomically(json_path, make_json(o, backends, results, findings, survey).dump(1) + "\n", "orientcheck conformance"))
-    return 2;
-  if (md_path != "-" && !write_atomically(md_path, make_markdown(o, backends, results, findings, survey), "orientcheck conformance")) return 2;
+  // The JSON and the Markdown are committed together (output_files.hpp): neither is replaced
+  // unless both can be written.
+  OutputSet out("orientcheck conformance");
+  if (json_path != "-") out.add(json_path, make_json(o, backends, results, findings, survey).dump(1) + "\n");
+  if (md_path != "-") out.add(md_path, make_markdown(o, backends, results, findings, survey));
+  if (!out.commit()) return 2;
   std::cerr << findings.size() << " findings in third-party libraries";
   if (json_path != "-") std::cerr << "; wrote " << json_path;
   if (md_path != "-") std::cerr << " and " << md_path;

@@ -27,7 +27,7 @@
 #include "orientcheck/core_catalogues.hpp"
 #include "orientcheck/registry.hpp"
 #include "rapidcheck_configuration.hpp"
-#include "write_file.hpp"
+#include "output_files.hpp"
 
 namespace orientcheck::gate {
 namespace {

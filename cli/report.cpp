@@ -2,6 +2,8 @@
 // scripts (report_plots.cpp) and the report's text and tables (report_tables.cpp).
 #include "report.hpp"
 
+#include "output_files.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -81,8 +83,13 @@ int run_report(const ReportOptions& o) {
     std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "plots");
     std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "data");
     std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "tables");
+    // Every file is staged and committed at the end, all together (output_files.hpp): an error or
+    // an interruption while the report is made leaves the previous report's files as they were.
+    OutputSet outputs("orientcheck report");
+    in.outputs = &outputs;
     const std::vector<Plot> plots = write_plots(in);
     write_report(in, plots);
+    if (!outputs.commit()) return 2;
   } catch (const std::exception& e) {
     std::cerr << "orientcheck report: " << e.what() << "\n";
     return 2;

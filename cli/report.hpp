@@ -7,8 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "output_files.hpp"
 
 namespace CLI {
 class App;
@@ -32,6 +35,15 @@ struct ReportInputs {
   std::string out_dir;         // where study.md, study.tex, tables/, data/, plots/ go
   std::string final_dir;       // where they will be read from (scripts/study writes to a staging
                                // directory, then moves it there): the directory in printed commands
+  /// Where every file of the report is staged, to be committed together once all of it is made
+  /// (run_report; output_files.hpp). Null: each file is written at once (the unit tests).
+  OutputSet* outputs = nullptr;
+
+  /// Stage (or, without an OutputSet, write) one file of the report; throws std::runtime_error.
+  void write(const std::string& path, const std::string& content) const {
+    if (outputs != nullptr) outputs->add(path, content);
+    else if (!write_atomically(path, content, "orientcheck report")) throw std::runtime_error("cannot write " + path);
+  }
 };
 
 /// One plot: plots/<id>.gp, run by gnuplot from out_dir, writes plots/<id>.svg and plots/<id>.png

@@ -15,7 +15,7 @@
 // Every data file is formatted with a fixed number of significant digits, and the methods, rows
 // and curves are written in a fixed order, so the same inputs give byte-identical files.
 #include "report.hpp"
-#include "write_file.hpp"
+#include "output_files.hpp"
 
 #include <fmt/format.h>
 
@@ -77,9 +77,6 @@ std::string gp_str(std::string_view s) {
   return r + "\"";
 }
 
-void write_file(const std::string& path, const std::string& content) {
-  if (!write_atomically(path, content, "orientcheck report")) throw std::runtime_error("cannot write " + path);
-}
 
 /// A number from the accuracy JSON: a JSON number, or a string ("NaN", "inf": a method that
 /// produced NaN) or null, both NaN here.
@@ -304,7 +301,7 @@ struct Writer {
   std::string data_path(const std::string& name) const { return in.out_dir + "/data/" + name; }
 
   void add(const Script& s, const std::string& section, const std::string& caption) {
-    write_file(in.out_dir + "/plots/" + s.id + ".gp", render(s));
+    in.write(in.out_dir + "/plots/" + s.id + ".gp", render(s));
     plots.push_back({s.id, section, s.title, caption, in.report_command + " && (cd " + in.final_dir + " && gnuplot plots/" + s.id + ".gp)"});
   }
 };
@@ -397,7 +394,7 @@ void error_vs_angle(Writer& w, const AccuracyIndex& acc_index) {
       for (const std::size_t c : cols) d += fmt::format(" {}", num(profile[c][static_cast<std::size_t>(i)]));
       d += "\n";
     }
-    write_file(w.data_path(file), d);
+    w.in.write(w.data_path(file), d);
   };
 
   // The 0.01°, 0.1° and 1° thresholds (grey dashed, labelled at the left) and the float and
@@ -562,7 +559,7 @@ void heatmaps(Writer& w, const AccuracyIndex& acc_index) {
     const auto worst = worst_point(approx);
     const double worst_value = approx != nullptr ? member(*approx, "angle_error_max") : nan_d;
     if (worst) d += fmt::format("\n\n{} {} {}\n", num(worst->first * 180 / pi_d), num(worst->second), num(worst_value));
-    write_file(w.data_path(id + ".dat"), d);
+    w.in.write(w.data_path(id + ".dat"), d);
 
     // Colour scale: 8 decades ending at the decade above the grid's maximum (values below are drawn
     // in the lowest colour).
@@ -671,7 +668,7 @@ void histograms(Writer& w, const AccuracyIndex& acc_index) {
         if (i + 1 == s.bins.size() || s.bins[i + 1].first != bin + 1) d += fmt::format("{} {}\n", num(edge(bin + 1)), num(floor));
       }
     }
-    write_file(w.data_path(id + ".dat"), d);
+    w.in.write(w.data_path(id + ".dat"), d);
 
     Script s;
     s.id = id;
@@ -851,7 +848,7 @@ void paretos(Writer& w, const AccuracyIndex& acc_index) {
     }
     d += "\n\n# Pareto front\n# ns_per_interp max_angle_error method\n";
     for (const Point* p : front) d += fmt::format("{} {} {}\n", num(p->ns), num(p->err), p->method);
-    write_file(w.data_path(id + ".dat"), d);
+    w.in.write(w.data_path(id + ".dat"), d);
 
     double ns_min = points.front().ns, ns_max = points.front().ns, e_min = points.front().err, e_max = points.front().err;
     for (const Point& p : points) {
@@ -968,7 +965,7 @@ void drifts(Writer& w) {
         d += fmt::format("{} {} {} {}\n", num(member(p, "steps")), num(member(p, "norm_or_orthogonality_error")),
                          num(member(p, "determinant_error")), num(member(p, "angle_error")));
     }
-    write_file(w.data_path(id + ".dat"), d);
+    w.in.write(w.data_path(id + ".dat"), d);
 
     // Each panel's y range: from a decade below its 10th percentile of the positive values (angle
     // errors of 1e-40 after one step, exact up to the reference's precision, must not stretch the
@@ -1102,7 +1099,7 @@ void velocities(Writer& w) {
       }
       d += "\n";
     }
-    write_file(w.data_path(id + ".dat"), d);
+    w.in.write(w.data_path(id + ".dat"), d);
 
     // The lower panel, |ratio - 1| on a log scale, for the methods that are not exact slerp (and
     // not lerp, whose curve is nlerp's): from 1e-3 of the smallest of their largest deviations.

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "report.hpp"
-#include "write_file.hpp"
+#include "output_files.hpp"
 
 namespace orientcheck::cli {
 namespace {
@@ -585,13 +585,9 @@ class Report {
     tex_ = tex_header() + tex_;
     namespace fs = std::filesystem;
     const fs::path dir(c_.in.out_dir);
-    for (const Table& t : tables_)
-      if (!write_atomically((dir / "tables" / (t.name + ".csv")).string(), render_csv(t), "orientcheck report"))
-        throw std::runtime_error(std::string("cannot write tables/") + t.name + ".csv under " + c_.in.out_dir);
-    if (!write_atomically((dir / "study.tex").string(), tex_, "orientcheck report"))
-      throw std::runtime_error(std::string("cannot write study.tex under ") + c_.in.out_dir);
-    if (!write_atomically((dir / "study.md").string(), md_, "orientcheck report"))
-      throw std::runtime_error(std::string("cannot write study.md under ") + c_.in.out_dir);
+    for (const Table& t : tables_) c_.in.write((dir / "tables" / (t.name + ".csv")).string(), render_csv(t));
+    c_.in.write((dir / "study.tex").string(), tex_);
+    c_.in.write((dir / "study.md").string(), md_);
   }
 
  private:

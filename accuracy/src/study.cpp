@@ -605,27 +605,30 @@ std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c)
   for (int i = 1; i <= c.alphas; ++i) alphas.push_back(pi * i / c.alphas);
   std::sort(alphas.begin(), alphas.end());
   const int na = static_cast<int>(alphas.size()), nt = c.ts + 1;
-  std::vector<double> err(static_cast<std::size_t>(na * nt)), nerr(err.size()), verr(err.size());
+  // Sizes and indices in std::size_t: na · nt overflows int for large grids (the CLI bounds the
+  // grid at 5e7 cells, cli/accuracy.cpp).
+  const auto cell = [nt](int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(nt) + static_cast<std::size_t>(j); };
+  std::vector<double> err(cell(na, 0)), nerr(err.size()), verr(err.size());
   const int threads = std::max(1, c.threads);
   const auto work = [&](int k) {
     for (int i = k; i < na; i += threads) {
       for (int j = 0; j < nt; ++j) {
         const LD t = LD(j) / c.ts;
         const auto [e, ne] = approximation_error<LD>(m.in_long_double, alphas[static_cast<std::size_t>(i)], t);
-        err[static_cast<std::size_t>(i * nt + j)] = static_cast<double>(e);
-        nerr[static_cast<std::size_t>(i * nt + j)] = static_cast<double>(ne);
+        err[cell(i, j)] = static_cast<double>(e);
+        nerr[cell(i, j)] = static_cast<double>(ne);
         // Velocity: central difference of the angle from p (see run_rounding for h and for the
         // smallest alpha measured).
         const LD h = std::ldexp(LD(1), -20), a = alphas[static_cast<std::size_t>(i)];
         if (a < velocity_min_alpha) {
-          verr[static_cast<std::size_t>(i * nt + j)] = -1;
+          verr[cell(i, j)] = -1;
           continue;
         }
         const LD t0 = std::max(LD(0), t - h), t1 = std::min(LD(1), t + h);
         const Q<LD> q{std::cos(a / 2), 0, 0, std::sin(a / 2)};
         const Q<LD> id = Q<LD>::identity();
         const LD v = (angle_to(id, m.in_long_double(id, q, t1)) - angle_to(id, m.in_long_double(id, q, t0))) / (t1 - t0);
-        verr[static_cast<std::size_t>(i * nt + j)] = static_cast<double>(std::fabs(v / a - 1));
+        verr[cell(i, j)] = static_cast<double>(std::fabs(v / a - 1));
       }
     }
   };
@@ -656,7 +659,7 @@ std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c)
     for (int i = 0; i < na; ++i) {
       if (alphas[static_cast<std::size_t>(i)] > alpha_max) break;
       for (int j = 0; j < nt; ++j) {
-        const std::size_t at = static_cast<std::size_t>(i * nt + j);
+        const std::size_t at = cell(i, j);
         const auto describe = [&] {
           return "alpha = " + hex(static_cast<double>(alphas[static_cast<std::size_t>(i)])) + ", t = " +
                  hex(static_cast<double>(LD(j) / c.ts));
@@ -669,7 +672,7 @@ std::vector<StudyResult> run_approximation(const Method& m, const GridConfig& c)
         const auto v = err[at];
         const auto nb = [&](int ii, int jj) {
           if (ii < 0 || jj < 0 || ii >= na || jj >= nt || alphas[static_cast<std::size_t>(ii)] > alpha_max) return -1.0;
-          return err[static_cast<std::size_t>(ii * nt + jj)];
+          return err[cell(ii, jj)];
         };
         if (std::isfinite(v) && v > 0 && v >= nb(i - 1, j) && v >= nb(i + 1, j) && v >= nb(i, j - 1) && v >= nb(i, j + 1))
           peaks.push_back({v, i, j});

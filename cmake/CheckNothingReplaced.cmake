@@ -1,0 +1,21 @@
+# A command that fails on one of its outputs replaces none of them (cli/output_files.hpp).
+#   cmake -DPREVIOUS=<file> -DCOMMAND="<exe>;<arg>;..." -P CheckNothingReplaced.cmake
+# PREVIOUS is created with known content first; the command must exit 2 and leave it as it was,
+# and leave no temporary file beside it.
+get_filename_component(dir "${PREVIOUS}" DIRECTORY)
+file(REMOVE_RECURSE "${dir}")
+file(MAKE_DIRECTORY "${dir}")
+file(WRITE "${PREVIOUS}" "previous contents\n")
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "exit code ${rc}, expected 2: ${COMMAND}\n${out}\n${err}")
+endif()
+file(READ "${PREVIOUS}" now)
+if(NOT now STREQUAL "previous contents\n")
+  message(FATAL_ERROR "${PREVIOUS} was replaced by a run that failed:\n${err}")
+endif()
+file(GLOB left "${dir}/.*")
+if(left)
+  message(FATAL_ERROR "temporary files left behind: ${left}")
+endif()
+message(STATUS "nothing replaced; the command said: ${err}")
