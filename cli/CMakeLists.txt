@@ -97,6 +97,20 @@ foreach(bad IN ITEMS "threads_2147483647_aborted;--threads;2147483647"
             -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
   set_tests_properties(reliability_accuracy_${name} PROPERTIES LABELS reliability)
 endforeach()
+foreach(case IN ITEMS same_shard_twice full_run_plus_a_shard shards_of_different_n missing_shard other_samples
+                     garbage_max_and_negative_count duplicate_key_in_one_file good_merge_keeps_drift_and_command)
+  add_test(NAME reliability_merge_${case}
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reliability-merge-${case}
+            -DCASE=${case} -P ${PROJECT_SOURCE_DIR}/cmake/CheckMergeRejects.cmake)
+  set_tests_properties(reliability_merge_${case} PROPERTIES LABELS reliability TIMEOUT 300)
+endforeach()
+foreach(bad IN ITEMS "0/2abc" "1/2/3" "1/4294967298")
+  string(REGEX REPLACE "[^A-Za-z0-9]" "_" name "${bad}")
+  add_test(NAME reliability_accuracy_shard_${name}_was_accepted
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;--methods;nlerp;--study;rounding;--samples;10;--shard;${bad};--json;${CMAKE_CURRENT_BINARY_DIR}/never.json"
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
+  set_tests_properties(reliability_accuracy_shard_${name}_was_accepted PROPERTIES LABELS reliability)
+endforeach()
 add_test(NAME reliability_accuracy_failed_csv_replaced_the_json
   COMMAND ${CMAKE_COMMAND} -DPREVIOUS=${CMAKE_CURRENT_BINARY_DIR}/reliability-acc/prev.json
           "-DCOMMAND=$<TARGET_FILE:orientcheck>;accuracy;--study;approximation;--methods;nlerp;--grid;4;--grid-t;2;--json;${CMAKE_CURRENT_BINARY_DIR}/reliability-acc/prev.json;--csv;/proc/no-such-dir/x.csv"

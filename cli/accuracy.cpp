@@ -12,6 +12,7 @@
 #include <boost/version.hpp>
 
 #include <algorithm>
+#include <set>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -57,7 +58,20 @@ std::string hex(double v) {
   std::snprintf(b, sizeof b, "%a", v);
   return b;
 }
-double from_hex(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+/// A hex float of the state, all of it ("garbage" is an error, not 0).
+double from_hex(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) throw std::runtime_error("'" + s + "' is not a number");
+  return v;
+}
+
+/// A count of the state: a JSON unsigned integer (-5 is an error, not 2^64 - 5).
+std::uint64_t count_at(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_number_unsigned()) throw std::runtime_error(std::string("\"") + key + "\" is not a count: " + v.dump());
+  return v.get<std::uint64_t>();
+}
 
 /// The exact state of a Statistic (merge input) and its derived values.
 json stat_state(const acc::Statistic& s) {
@@ -75,16 +89,17 @@ json stat_state(const acc::Statistic& s) {
 }
 acc::Statistic stat_from(const json& j) {
   acc::Statistic s;
-  s.count = j.at("count").get<std::uint64_t>();
-  s.nan_count = j.at("nan_count").get<std::uint64_t>();
+  s.count = count_at(j, "count");
+  s.nan_count = count_at(j, "nan_count");
   s.max = from_hex(j.at("max").get<std::string>());
-  s.worst_index = j.at("worst_index").get<std::uint64_t>();
+  s.worst_index = count_at(j, "worst_index");
   s.worst_input = j.at("worst_input").get<std::string>();
   s.sum = acc::ExactSum::from_hex(j.at("sum").get<std::string>());
   s.sum_squares = acc::ExactSum::from_hex(j.at("sum_squares").get<std::string>());
   for (const auto& b : j.at("histogram")) {
     const int i = b.at(0).get<int>();
     if (i < 0 || i >= acc::Histogram::bins) throw std::runtime_error("histogram bin out of range");
+    if (!b.at(1).is_number_unsigned()) throw std::runtime_error("a histogram count is not a count: " + b.at(1).dump());
     s.histogram.count[static_cast<std::size_t>(i)] = b.at(1).get<std::uint64_t>();
   }
   return s;
@@ -425,6 +440,22 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// "i/N" exactly (digits, one slash, 0 <= i < N, N < 2^31), or false.
+bool parse_shard(const std::string& s, int& i, int& n) {
+  const std::size_t slash = s.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == s.size()) return false;
+  const auto digits = [](const std::string& d) {
+    return !d.empty() && d.size() <= 10 && std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
+  if (!digits(a) || !digits(b)) return false;
+  const long long li = std::stoll(a), ln = std::stoll(b);
+  if (ln < 1 || ln > 2147483647LL || li >= ln) return false;
+  i = static_cast<int>(li);
+  n = static_cast<int>(ln);
+  return true;
+}
+
 int run_accuracy(AccuracyOptions o) {
   std::vector<std::string> unknown;
   const auto chosen = acc::select_methods(o.methods, unknown);
@@ -462,7 +493,7 @@ int run_accuracy(AccuracyOptions o) {
     }
   }
   int shard = 0, shards = 1;
-  if (std::sscanf(o.shard.c_str(), "%d/%d", &shard, &shards) != 2 || shards < 1 || shard < 0 || shard >= shards) {
+  if (!parse_shard(o.shard, shard, shards)) {
     std::cerr << "orientcheck accuracy: --shard must be i/N with 0 <= i < N, got '" << o.shard << "'\n";
     return 2;
   }
@@ -526,11 +557,30 @@ int run_accuracy(AccuracyOptions o) {
   return emit(o, doc);
 }
 
+/// A provenance without what differs between the shards of one run (shard, command, date), as an
+/// unordered object: two files of one run are equal whatever order their keys were written in.
+nlohmann::json run_parameters(json prov) {
+  for (const char* k : {"shard", "command", "date"}) prov.erase(k);
+  return nlohmann::json::parse(prov.dump());
+}
+
+/// The command of a shard without its --shard: the command of the whole run.
+std::string without_shard(std::string command) {
+  const std::size_t at = command.find(" --shard ");
+  if (at == std::string::npos) return command;
+  const std::size_t end = command.find(' ', at + 9);
+  return command.erase(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
 int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
   std::map<std::string, acc::StudyResult> merged;
   std::vector<std::string> order;
-  json prov;
+  json prov, drift;
+  nlohmann::json parameters;
   std::uint64_t seed = 0;
+  // The inputs must be the N distinct shards of one run: same parameters, same N, each i once.
+  int shards = 0;
+  std::vector<std::string> shard_file;
   for (std::size_t k = 0; k < files.size(); ++k) {
     std::ifstream in(files[k]);
     if (!in) {
@@ -542,15 +592,36 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
       doc = json::parse(in);
       if (doc.at("schema") != schema_id) throw std::runtime_error("schema is not " + std::string(schema_id));
       const std::uint64_t s = doc.at("provenance").at("seed").get<std::uint64_t>();
+      int i = 0, n = 0;
+      const std::string shard = doc.at("provenance").at("shard").get<std::string>();
+      if (!parse_shard(shard, i, n) || n < 2)
+        throw std::runtime_error("is not a shard (its provenance says shard '" + shard + "'; merge takes the i/N outputs of "
+                                 "'orientcheck accuracy --shard i/N' with N >= 2)");
       if (k == 0) {
         seed = s;
         prov = doc.at("provenance");
+        parameters = run_parameters(prov);
+        shards = n;
+        shard_file.assign(static_cast<std::size_t>(n), "");
       } else if (s != seed) {
         throw std::runtime_error("seed " + std::to_string(s) + " differs from the first file's " + std::to_string(seed));
+      } else if (n != shards) {
+        throw std::runtime_error("is shard " + shard + ", but " + files[0] + " is of " + std::to_string(shards) + " shards");
+      } else if (run_parameters(doc.at("provenance")) != parameters) {
+        throw std::runtime_error("is of another run than " + files[0] + " (its provenance differs beyond shard, command and date)");
       }
+      if (!shard_file[static_cast<std::size_t>(i)].empty())
+        throw std::runtime_error("is shard " + shard + " again (already given as " + shard_file[static_cast<std::size_t>(i)] + ")");
+      shard_file[static_cast<std::size_t>(i)] = files[k];
+      if (doc.contains("drift")) {
+        if (!drift.is_null()) throw std::runtime_error("has a drift study, and so has an earlier shard (only shard 0 computes it)");
+        drift = doc.at("drift");
+      }
+      std::set<std::string> in_this_file;
       for (const json& r : doc.at("results")) {
         acc::StudyResult x = result_from(r);
         const std::string key = x.method + "|" + x.precision + "|" + x.study + "|" + x.range;
+        if (!in_this_file.insert(key).second) throw std::runtime_error("has two results for " + key);
         auto it = merged.find(key);
         if (it == merged.end()) {
           order.push_back(key);
@@ -577,13 +648,24 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
       return 2;
     }
   }
+  std::string missing;
+  for (int i = 0; i < shards; ++i)
+    if (shard_file[static_cast<std::size_t>(i)].empty()) missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(shards);
+  if (!missing.empty()) {
+    std::cerr << "orientcheck accuracy merge: shards " << missing << " are missing: the merge of a run takes all of its shards\n";
+    return 2;
+  }
   json results = json::array();
   for (const auto& key : order) results.push_back(result_json(merged.at(key)));
   json doc;
   doc["schema"] = schema_id;
-  prov["shard"] = "merged from " + std::to_string(files.size()) + " files";
+  // The merge is the whole run: its command is the run's, without --shard (what regenerates it in one go).
+  prov["shard"] = "0/1";
+  prov["command"] = without_shard(prov.at("command").get<std::string>());
+  prov["merged_from"] = std::to_string(shards) + " shards";
   doc["provenance"] = prov;
   doc["results"] = results;
+  if (!drift.is_null()) doc["drift"] = drift;
   return emit(o, doc);
 }
 
