@@ -1,5 +1,6 @@
 // cli/bad_input_survey.cpp — see bad_input_survey.hpp.
 #include "bad_input_survey.hpp"
+#include "output_files.hpp"
 
 #include <array>
 #include <cerrno>
@@ -19,16 +20,8 @@ namespace orientcheck::cli {
 
 namespace {
 
-// One observation per line, fields separated by tabs (exact() text has neither tabs nor newlines).
-void write_all(int fd, const std::string& s) {
-  std::size_t done = 0;
-  while (done < s.size()) {
-    const ssize_t n = ::write(fd, s.data() + done, s.size() - done);
-    if (n <= 0) return;
-    done += static_cast<std::size_t>(n);
-  }
-}
-
+// One observation per line, fields separated by tabs (exact() text has neither tabs nor newlines);
+// the child writes them with output_files.hpp's write_all.
 std::vector<std::string> split_tabs(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -65,7 +58,7 @@ BadInputSurveyRow run_in_child(const std::function<BadInputSurveyRow(std::size_t
     std::string out = r.function + "\t" + std::to_string(static_cast<int>(r.input)) + "\n";
     for (const BadInputObservation& o : r.observations)
       out += o.input + "\t" + std::to_string(static_cast<int>(o.outcome)) + "\t" + o.result + "\n";
-    write_all(fds[1], out);
+    output_detail::write_all(fds[1], out);
     ::close(fds[1]);
     ::_exit(0);  // no atexit handlers, no flushing of the parent's buffers
   }
