@@ -121,6 +121,69 @@ add_test(NAME reliability_conformance_failed_markdown_replaced_the_json
           "-DCOMMAND=$<TARGET_FILE:orientcheck>;conformance;--libraries;orient;--precisions;float;--properties;double_cover.rotate;--cases;5;--repro-dir;-;--json;${CMAKE_CURRENT_BINARY_DIR}/reliability-conf/prev.json;--markdown;/proc/no-such-dir/x.md"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckNothingReplaced.cmake)
 set_tests_properties(reliability_conformance_failed_markdown_replaced_the_json PROPERTIES LABELS reliability)
+# A CLI test of one defect: reliability_<name>, exit <code>, output matching <regex> ("-": any).
+#   orientcheck_reliability_test(<name> <code> <regex> <args>...)
+set(rel_data ${CMAKE_CURRENT_SOURCE_DIR}/tests/gate/reliability)
+function(orientcheck_reliability_test name code regex)
+  set(extra)
+  if(NOT regex STREQUAL "-")
+    list(APPEND extra "-DMESSAGE=${regex}")
+  endif()
+  add_test(NAME reliability_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=${code} "-DCOMMAND=${CMAKE_COMMAND};-E;env;--unset=RC_PARAMS;$<TARGET_FILE:orientcheck>;${ARGN}"
+            ${extra} ${RELIABILITY_EXTRA} -P ${PROJECT_SOURCE_DIR}/cmake/CheckExitCode.cmake)
+  set_tests_properties(reliability_${name} PROPERTIES LABELS reliability TIMEOUT 300)
+endfunction()
+# The gate's budgets file: every table and key known, numbers bounded, integers taken as numbers.
+orientcheck_reliability_test(gate_unknown_table_checked_nothing_and_passed 2 "unknown key \"budgets\" in \\[accuracy\\]"
+  gate --budgets ${rel_data}/unknown_table.toml)
+orientcheck_reliability_test(gate_unknown_key_fell_back_to_the_default 2 "unknown key \"sample\" in \\[accuracy\\]"
+  gate --budgets ${rel_data}/unknown_key.toml)
+orientcheck_reliability_test(gate_samples_1e20_ran_until_killed 2 "samples must be a whole number from 1 to 10\\^10"
+  gate --budgets ${rel_data}/samples_float_1e20.toml)
+orientcheck_reliability_test(gate_samples_9e18_ran_until_killed 2 "samples must be a whole number from 1 to 10\\^10"
+  gate --budgets ${rel_data}/samples_huge_integer.toml)
+orientcheck_reliability_test(gate_max_inf_could_not_be_exceeded 2 "max must be a finite number >= 0"
+  gate --budgets ${rel_data}/max_inf.toml)
+orientcheck_reliability_test(gate_negative_seed_became_2_64_minus_1 2 "seed must be a whole number from 0"
+  gate --budgets ${rel_data}/negative_seed.toml)
+orientcheck_reliability_test(gate_integer_max_failed_with_bad_cast 0 "1 check: 1 ran \\(1 passed"
+  gate --budgets ${rel_data}/integer_max.toml)
+orientcheck_reliability_test(gate_budgets_directory_said_bad_alloc 2 "is a directory, not a budgets file"
+  gate --budgets ${rel_data})
+orientcheck_reliability_test(gate_nothing_to_check_passed 2 "nothing to check"
+  gate --budgets ${rel_data}/nothing_to_check.toml)
+orientcheck_reliability_test(gate_violation_pointed_at_the_table_header 1 "violation_line\\.toml:13\\)"
+  gate --budgets ${rel_data}/violation_line.toml)
+set(RELIABILITY_EXTRA -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/reliability-never-budgets.toml)
+orientcheck_reliability_test(gate_write_budgets_of_an_unknown_library_wrote_an_empty_file 2 "no backend is called 'nosuchlib'"
+  gate --write-budgets ${CMAKE_CURRENT_BINARY_DIR}/reliability-never-budgets.toml --libraries nosuchlib)
+set(RELIABILITY_EXTRA)
+# Numeric options: digits only, bounded, the range said readably.
+orientcheck_reliability_test(accuracy_seed_minus_1_became_2_64_minus_1 2 "'-1' is not a whole number from 0 to 2\\^64 - 1"
+  accuracy --seed -1 --json ${CMAKE_CURRENT_BINARY_DIR}/never.json)
+orientcheck_reliability_test(conformance_seed_minus_1_became_2_64_minus_1 2 "'-1' is not a whole number from 0 to 2\\^64 - 1"
+  conformance --seed -1 --out-dir -)
+set(RELIABILITY_EXTRA "-DFORBID=[0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9]")
+orientcheck_reliability_test(accuracy_range_error_printed_309_digits 2 "0 is not a whole number from 1 to 10\\^10"
+  accuracy --samples 0 --json ${CMAKE_CURRENT_BINARY_DIR}/never.json)
+orientcheck_reliability_test(diff_threshold_accepted_nan 2 "is not a finite number >= 0"
+  diff ${PROJECT_SOURCE_DIR}/reports/accuracy.json ${PROJECT_SOURCE_DIR}/reports/accuracy.json --threshold nan)
+orientcheck_reliability_test(gate_margin_accepted_inf 2 "is not a finite number >= 1"
+  gate --write-budgets ${CMAKE_CURRENT_BINARY_DIR}/never.toml --margin inf)
+set(RELIABILITY_EXTRA)
+# RC_PARAMS: the gate replays reproduce= as documented and says so; conformance refuses it and
+# records any other key as not used.
+add_test(NAME reliability_rc_params_reproduce_changed_what_conformance_ran
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
+          -DUSER_GATE=$<TARGET_FILE:gate_user_test> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reliability-rc-params -P ${PROJECT_SOURCE_DIR}/cmake/CheckRcParams.cmake)
+set_tests_properties(reliability_rc_params_reproduce_changed_what_conformance_ran PROPERTIES LABELS reliability TIMEOUT 300)
+# conformance stages its repro directory with the JSON and the Markdown: a failed run leaves it.
+add_test(NAME reliability_conformance_failed_markdown_replaced_the_repro_dir
+  COMMAND ${CMAKE_COMMAND} -DPREVIOUS=${CMAKE_CURRENT_BINARY_DIR}/reliability-conf-repro/repro/kept.txt
+          "-DCOMMAND=$<TARGET_FILE:orientcheck>;conformance;--libraries;orient;--precisions;float;--properties;double_cover.rotate;--cases;5;--repro-dir;${CMAKE_CURRENT_BINARY_DIR}/reliability-conf-repro/repro;--json;${CMAKE_CURRENT_BINARY_DIR}/reliability-conf-repro/c.json;--markdown;/proc/no-such-dir/x.md"
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNothingReplaced.cmake)
+set_tests_properties(reliability_conformance_failed_markdown_replaced_the_repro_dir PROPERTIES LABELS reliability)
 
 # Standalone reproduction programs of the conformance findings (cli/repro.hpp): the generator
 # (templates in cli/repro/), compiled with the compiler and library flags found here

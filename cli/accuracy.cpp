@@ -2,6 +2,7 @@
 // documents the metrics and the JSON schema).
 #include "accuracy.hpp"
 #include "output_files.hpp"
+#include "numeric_options.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -682,18 +683,18 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   sub->add_option("--study", o->studies, "approximation, rounding, search, drift")->delimiter(',')->capture_default_str();
   sub->add_option("--samples", o->samples, "Samples per method and precision (rounding study)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", o->seed, "Seed of the samples")->capture_default_str();
+      ->check(whole_number(1, max_samples));
+  sub->add_option("--seed", o->seed, "Seed of the samples")->capture_default_str()->check(whole_number(0, UINT64_MAX));
   // At most 1024 threads: each holds its own accumulators (allocated up front), and more threads
   // than that only cost memory on any machine this runs on.
   sub->add_option("--threads", o->threads, "Threads (0: every core, at most 1024); results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1024).description("an integer from 0 to 1024"));
+      ->check(whole_number(0, 1024));
   sub->add_option("--shard", o->shard, "i/N: compute the i-th of N interleaved parts (merge them with 'merge')")
       ->capture_default_str();
-  sub->add_option("--grid", o->grid_alphas, "Uniform angles of the approximation grid")->capture_default_str()->check(CLI::Range(4, 100000));
-  sub->add_option("--grid-t", o->grid_ts, "Steps in t of the approximation grid")->capture_default_str()->check(CLI::Range(2, 100000));
-  sub->add_option("--drift-steps", o->drift_steps, "Largest N of the drift study")->capture_default_str()->check(CLI::Range(1, 100000000));
+  sub->add_option("--grid", o->grid_alphas, "Uniform angles of the approximation grid")->capture_default_str()->check(whole_number(4, 100000));
+  sub->add_option("--grid-t", o->grid_ts, "Steps in t of the approximation grid")->capture_default_str()->check(whole_number(2, 100000));
+  sub->add_option("--drift-steps", o->drift_steps, "Largest N of the drift study")->capture_default_str()->check(whole_number(1, 100000000));
   sub->add_option("--json", o->json_path, "JSON output file (default: stdout)");
   sub->add_option("--csv", o->csv_path, "CSV output file");
   sub->add_flag("--benchmark", o->benchmark,

@@ -12,6 +12,7 @@
 #include "rapidcheck_configuration.hpp"
 #include "repro.hpp"
 #include "output_files.hpp"
+#include "numeric_options.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -22,6 +23,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -478,6 +480,7 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
                      {"max_size", 100},
                      {"compiler", std::string("g++ ") + __VERSION__},
                      {"reference", "orient evaluated in Boost.Multiprecision mpfr_float_backend<40> (134 bits)"}};
+  if (const char* env = std::getenv("RC_PARAMS")) j["provenance"]["rc_params_not_used"] = env;
   json libs = json::array();
   for (const Backend& b : backends) {
     json conv = json::array();
@@ -783,11 +786,12 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
 }
 
 /// The standalone reproduction of every defect finding (cli/repro.hpp): written into a staging
-/// directory beside the repro directory, compiled against the library alone and run; the staging
-/// directory replaces the old one only when every program was written (compile failures and
-/// programs that do not reproduce are outcomes, not errors). A finding whose program ran and did
-/// not reproduce is doubtful: it is listed apart and not ranked.
-bool write_repros(const ConformanceOptions& o, std::vector<Finding>& findings) {
+/// directory beside the repro directory, compiled against the library alone and run (compile
+/// failures and programs that do not reproduce are outcomes, not errors). The staging directory
+/// joins `outputs`, which swaps it in with the JSON and the Markdown once all of them are ready.
+/// A finding whose program ran and did not reproduce is doubtful: it is listed apart and not
+/// ranked. `summary` gets the line to print once committed.
+bool write_repros(const ConformanceOptions& o, std::vector<Finding>& findings, OutputSet& outputs, std::string& summary) {
   namespace fs = std::filesystem;
   if (o.repro_dir == "-") {
     for (Finding& f : findings)
@@ -852,15 +856,8 @@ bool write_repros(const ConformanceOptions& o, std::vector<Finding>& findings) {
     }
   }
   fs::remove_all(scratch, ec);
-  const fs::path old = parent / fmt::format(".{}.old-{}", dir.filename().string(), ::getpid());
-  if (fs::exists(dir, ec)) fs::rename(dir, old, ec);
-  fs::rename(staging, dir, ec);
-  if (ec) {
-    std::cerr << "orientcheck conformance: cannot move " << staging.string() << " to " << dir.string() << ": " << ec.message() << "\n";
-    return false;
-  }
-  fs::remove_all(old, ec);
-  std::cerr << fmt::format("{} standalone reproductions in {} ({} reproduce)\n", written, dir.string(), reproduced);
+  outputs.add_directory(dir.string(), staging.string());
+  summary = fmt::format("{} standalone reproductions in {} ({} reproduce)\n", written, dir.string(), reproduced);
   return true;
 }
 
@@ -901,6 +898,20 @@ int run_conformance(const ConformanceOptions& o) {
   if (const std::string err = load_rapidcheck_configuration_quietly(); !err.empty()) {
     std::cerr << "orientcheck conformance: " << err << "\n";
     return 2;
+  }
+  // Of RC_PARAMS, conformance uses nothing: --seed and --cases say what runs. A reproduce= left in
+  // the environment (the line a gate violation prints) would make every property it does not
+  // name run no case, so it is refused; any other key is not used, said so here and recorded in
+  // the report's provenance (rc_params_not_used).
+  if (const char* env = std::getenv("RC_PARAMS")) {
+    if (!rc::detail::configuration().reproduce.empty()) {
+      std::cerr << "orientcheck conformance: RC_PARAMS has reproduce=: conformance runs the whole catalogue at --seed and "
+                   "--cases and does not replay; unset RC_PARAMS (a finding is replayed by its reproduce command or repro "
+                   "program)\n";
+      return 2;
+    }
+    std::cerr << "orientcheck conformance: RC_PARAMS=\"" << env << "\" not used (properties run at --seed " << o.seed
+              << ", --cases " << o.cases << ")\n";
   }
   const rc::detail::TestParams params = params_for(o);
   std::vector<Result> results;
@@ -950,14 +961,15 @@ int run_conformance(const ConformanceOptions& o) {
   const std::string md_path = o.markdown_path.empty() ? (no_dir ? "-" : o.out_dir + "/conformance.md") : o.markdown_path;
   ConformanceOptions ro = o;
   if (no_dir && ro.repro_dir.empty()) ro.repro_dir = "-";
-  if (!write_repros(ro, findings)) return 2;
-  // The JSON and the Markdown are committed together (output_files.hpp): neither is replaced
-  // unless both can be written.
+  // The repro directory, the JSON and the Markdown are committed together (output_files.hpp):
+  // none is replaced unless all can be written.
   OutputSet out("orientcheck conformance");
+  std::string repro_summary;
+  if (!write_repros(ro, findings, out, repro_summary)) return 2;
   if (json_path != "-") out.add(json_path, make_json(o, backends, results, findings, survey).dump(1) + "\n");
   if (md_path != "-") out.add(md_path, make_markdown(o, backends, results, findings, survey));
   if (!out.commit()) return 2;
-  std::cerr << findings.size() << " findings in third-party libraries";
+  std::cerr << repro_summary << findings.size() << " findings in third-party libraries";
   if (json_path != "-") std::cerr << "; wrote " << json_path;
   if (md_path != "-") std::cerr << " and " << md_path;
   std::cerr << "\n";
@@ -972,15 +984,15 @@ void add_conformance_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<ConformanceOptions>();
   CLI::App* sub = app.add_subcommand(
       "conformance", "Run the property catalogue on orient's core and every library backend; write a report");
-  sub->add_option("--seed", options->seed, "RapidCheck seed of every property")->capture_default_str();
-  sub->add_option("--cases", options->cases, "Successful cases per property")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--seed", options->seed, "RapidCheck seed of every property")->capture_default_str()->check(whole_number(0, UINT64_MAX));
+  sub->add_option("--cases", options->cases, "Successful cases per property")->capture_default_str()->check(whole_number(1, 1000000));
   sub->add_option("--search-cases", options->search_cases,
                   "Random cases of each failed property's worst-case search (0: report the shrunk case only)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1000000));
+      ->check(whole_number(0, 1000000));
   sub->add_option("--climb", options->climb_evaluations, "Hill-climb re-evaluations per blamed function and input class")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1000000));
+      ->check(whole_number(0, 1000000));
   sub->add_option("--libraries", options->libraries, "Only these libraries (comma-separated; orient is the core)")
       ->delimiter(',');
   sub->add_option("--precisions", options->precisions, "Only these precisions: float, double")->delimiter(',');

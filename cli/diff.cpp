@@ -2,6 +2,7 @@
 // accuracy results (orientcheck-accuracy/1). Exit 0 no regression, 1 a regression, 2 usage or a
 // malformed file.
 #include "diff.hpp"
+#include "numeric_options.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -114,7 +115,7 @@ void add_diff_command(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("diff", "Regressions and improvements between two accuracy results (exit 1 on a regression)");
   sub->add_option("old", o->old_path, "The baseline (orientcheck accuracy --json)")->required();
   sub->add_option("new", o->new_path, "The candidate")->required();
-  sub->add_option("--threshold", o->threshold, "Relative change that counts (0.1 = 10 %)")->capture_default_str();
+  sub->add_option("--threshold", o->threshold, "Relative change that counts (0.1 = 10 %)")->capture_default_str()->check(finite_at_least(0));
   sub->callback([o, &exit_code] { exit_code = run_diff(*o); });
 }
 

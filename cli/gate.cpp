@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -28,6 +29,7 @@
 #include "orientcheck/registry.hpp"
 #include "rapidcheck_configuration.hpp"
 #include "output_files.hpp"
+#include "numeric_options.hpp"
 
 namespace orientcheck::gate {
 namespace {
@@ -129,38 +131,81 @@ std::string one_of(const toml::value& table, const std::string& key, const std::
   return v;
 }
 
+/// Every key of `table` is one of `known`. A key the gate does not read is an error naming its
+/// line, never ignored: a typo'd table (`[[accuracy.budgets]]`) made a gate that checked nothing
+/// and passed, a typo'd key (`sample = 2000`) silently fell back to the default.
+void only_known_keys(const toml::value& table, const std::string& where, const std::vector<std::string>& known) {
+  for (const auto& [key, value] : table.as_table()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw ConfigError(toml::format_error("[error] unknown key \"" + key + "\" in " + where, value, "the keys of " + where + " are: " + list));
+  }
+}
+
+/// A whole number in [lo, hi] (a TOML integer; 1e4 is a float and is refused by name).
+std::uint64_t whole_number(const toml::value& table, const std::string& key, std::uint64_t lo, std::uint64_t hi) {
+  const toml::value& v = table.as_table().at(key);
+  const bool ok = v.is_integer() && v.as_integer() >= 0 && static_cast<std::uint64_t>(v.as_integer()) >= lo &&
+                  static_cast<std::uint64_t>(v.as_integer()) <= hi;
+  if (!ok)
+    throw ConfigError(toml::format_error(fmt::format("[error] {} must be a whole number from {} to {}", key, cli::readable_count(lo),
+                                                     cli::readable_count(hi)),
+                                         v, v.is_floating() ? "a float: write the digits (20000, not 2e4)" : "here"));
+  return static_cast<std::uint64_t>(v.as_integer());
+}
+
+/// A finite number >= 0: a TOML float or integer (`max = 1` failed with "bad_cast"; `max = inf`
+/// was a budget no measurement can exceed; `max = nan` one that every measurement exceeds).
+double finite_non_negative(const toml::value& table, const std::string& key) {
+  const toml::value& v = table.as_table().at(key);
+  double x = std::numeric_limits<double>::quiet_NaN();
+  if (v.is_floating()) x = v.as_floating();
+  else if (v.is_integer()) x = static_cast<double>(v.as_integer());
+  if (!(x >= 0) || !std::isfinite(x))
+    throw ConfigError(toml::format_error("[error] " + key + " must be a finite number >= 0", v,
+                                         v.is_floating() || v.is_integer() ? "a budget must be exceedable: no inf, nan or negative value"
+                                                                           : "not a number"));
+  return x;
+}
+
 Budgets parse_budgets(const std::string& path) {
   Budgets b;
   toml::value root;
+  {
+    // toml11 reads a directory as a file of unbounded size (std::bad_alloc): say what it is.
+    std::error_code ec;
+    const auto st = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+      throw ConfigError(path + (std::filesystem::is_directory(st) ? " is a directory" : " is not a regular file") +
+                        ", not a budgets file (TOML)");
+  }
   try {
     root = toml::parse(path);
   } catch (const std::exception& e) {
     throw ConfigError(e.what());
   }
   try {
+    only_known_keys(root, "the budgets file", {"schema", "accuracy", "conformance"});
     const std::string schema = get<std::string>(root, "schema");
     if (schema != budgets_schema)
       throw ConfigError(toml::format_error("[error] schema \"" + schema + "\" is not " + budgets_schema,
                                            root.as_table().at("schema"), "this gate reads " + std::string(budgets_schema)));
     if (root.contains("accuracy")) {
       const toml::value& a = toml::find(root, "accuracy");
-      if (a.contains("samples")) {
-        const auto s = get<std::int64_t>(a, "samples");
-        if (s < 1) throw ConfigError(toml::format_error("[error] samples must be >= 1", a.as_table().at("samples"), "here"));
-        b.samples = static_cast<std::uint64_t>(s);
-      }
-      if (a.contains("seed")) b.seed = static_cast<std::uint64_t>(get<std::int64_t>(a, "seed"));
+      only_known_keys(a, "[accuracy]", {"samples", "seed", "budget"});
+      if (a.contains("samples")) b.samples = whole_number(a, "samples", 1, cli::max_samples);
+      if (a.contains("seed")) b.seed = whole_number(a, "seed", 0, INT64_MAX);
       if (a.contains("budget")) {
         for (const toml::value& e : toml::find(a, "budget").as_array()) {
+          only_known_keys(e, "[[accuracy.budget]]", {"method", "precision", "range", "metric", "max"});
           AccuracyBudget x;
           x.method = get<std::string>(e, "method");
           x.precision = one_of(e, "precision", precisions);
           x.range = one_of(e, "range", ranges);
           x.metric = one_of(e, "metric", metrics);
-          x.max = toml::find<double>(e, "max");
-          x.line = static_cast<int>(e.location().line());
-          if (!(x.max >= 0))
-            throw ConfigError(toml::format_error("[error] max must be a number >= 0", e.as_table().at("max"), "here"));
+          x.max = finite_non_negative(e, "max");
+          x.line = static_cast<int>(e.as_table().at("max").location().line());  // a violation points at its max
           std::vector<std::string> unknown;
           if (acc::select_methods({x.method}, unknown).empty() || !unknown.empty())
             throw ConfigError(toml::format_error("[error] method \"" + x.method + "\" is not a method of this gate",
@@ -172,15 +217,12 @@ Budgets parse_budgets(const std::string& path) {
     }
     if (root.contains("conformance")) {
       const toml::value& c = toml::find(root, "conformance");
-      if (c.contains("cases")) {
-        const auto n = get<std::int64_t>(c, "cases");
-        if (n < 1 || n > 1000000)
-          throw ConfigError(toml::format_error("[error] cases must be in 1..1000000", c.as_table().at("cases"), "here"));
-        b.cases = static_cast<int>(n);
-      }
-      if (c.contains("seed")) b.conformance_seed = static_cast<std::uint64_t>(get<std::int64_t>(c, "seed"));
+      only_known_keys(c, "[conformance]", {"cases", "seed", "backend"});
+      if (c.contains("cases")) b.cases = static_cast<int>(whole_number(c, "cases", 1, 1000000));
+      if (c.contains("seed")) b.conformance_seed = whole_number(c, "seed", 0, INT64_MAX);
       if (c.contains("backend")) {
         for (const toml::value& e : toml::find(c, "backend").as_array()) {
+          only_known_keys(e, "[[conformance.backend]]", {"library", "precision", "expected_failures"});
           BackendExpectation x;
           x.library = get<std::string>(e, "library");
           x.precision = one_of(e, "precision", {"float", "double", "long double"});
@@ -200,6 +242,9 @@ Budgets parse_budgets(const std::string& path) {
   } catch (const std::exception& e) {
     throw ConfigError(e.what());
   }
+  if (b.accuracy.empty() && b.backends.empty())
+    throw ConfigError("[error] " + path + " has no [[accuracy.budget]] and no [[conformance.backend]]: a gate with nothing to check "
+                      "would pass whatever the code does");
   return b;
 }
 
@@ -516,9 +561,18 @@ int write_budgets(const GateOptions& o, const std::vector<BackendCatalogue>& bac
   const auto included = [&](const BackendCatalogue& bc) {
     return o.libraries.empty() || std::find(o.libraries.begin(), o.libraries.end(), bc.library) != o.libraries.end();
   };
-  std::set<std::string> libraries;
-  for (const BackendCatalogue& bc : backends)
+  std::set<std::string> libraries, have;
+  for (const BackendCatalogue& bc : backends) {
+    have.insert(bc.library);
     if (included(bc)) libraries.insert(bc.library);
+  }
+  // A library the gate does not have is a typo, not an empty budgets file that exits 0.
+  for (const std::string& l : o.libraries)
+    if (!have.count(l)) {
+      std::cerr << "orientcheck gate: --libraries: no backend is called '" << l << "' (this gate has: " << joined(have, ", ")
+                << "); nothing was written\n";
+      return 2;
+    }
   Budgets b;
   b.samples = o.samples;
   b.cases = o.cases;
@@ -745,7 +799,15 @@ int run_gate(const GateOptions& o, const std::vector<BackendCatalogue>& backends
                            plural(checks.size() - b.accuracy.size(), "property", "properties"),
                            plural(b.backends.size(), "backend", "backends"), b.cases,
                            plural(b.accuracy.size(), "accuracy budget", "accuracy budgets"), b.samples, secs);
+  const bool replaying = !rc::detail::configuration().reproduce.empty();
+  if (replaying)
+    std::cout << "orientcheck gate: replaying RC_PARAMS reproduce=: only the properties it names ran (the others are "
+                 "'nothing checked'); unset RC_PARAMS for a gate run\n";
   if (!o.junit.empty() && !cli::write_atomically(o.junit, junit_xml(checks, secs), "orientcheck gate")) return 2;
+  if (passed + violated + known + improved == 0) {
+    std::cerr << "orientcheck gate: no check ran (every one n/a or nothing checked): a gate that checked nothing does not pass\n";
+    return 2;
+  }
   return violated > 0 ? 1 : 0;
 }
 
@@ -754,9 +816,9 @@ void add_options(CLI::App& app, GateOptions& o) {
   app.add_option("--budgets", o.budgets, "Budgets file (TOML, orientcheck-budgets/1)");
   app.add_option("--junit", o.junit, "Write JUnit XML (one testcase per property and budget)");
   app.add_option("--write-budgets", o.write_budgets, "Derive a budgets file from a measured run instead of checking one");
-  app.add_option("--margin", o.margin, "--write-budgets: budget = measured x margin")->capture_default_str();
-  app.add_option("--cases", o.cases, "--write-budgets: property cases")->capture_default_str()->check(CLI::Range(1, 1000000));
-  app.add_option("--samples", o.samples, "--write-budgets: rounding samples")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--margin", o.margin, "--write-budgets: budget = measured x margin")->capture_default_str()->check(cli::finite_at_least(1));
+  app.add_option("--cases", o.cases, "--write-budgets: property cases")->capture_default_str()->check(cli::whole_number(1, 1000000));
+  app.add_option("--samples", o.samples, "--write-budgets: rounding samples")->capture_default_str()->check(cli::whole_number(1, cli::max_samples));
   app.add_option("--libraries", o.libraries, "--write-budgets: backends to include (default all)")->delimiter(',');
   app.add_flag("-q,--quiet", o.quiet, "Only the summary and the violations");
 }

@@ -12,6 +12,9 @@
 //    (/dev/null, /dev/stdout, a pipe) is written through, never replaced; a directory, a socket, a
 //    block device or a read-only file (no owner write bit: root would otherwise replace it) is an
 //    error, and nothing is written.
+//  - a directory of outputs (conformance's repro/) is written in full into a staging directory
+//    beside it and swapped in by the same commit, after the files are ready: a run that fails
+//    on a file leaves the previous directory as it was.
 // docs/using-orientcheck.md ("Outputs on failure and interruption") says what each command does.
 #pragma once
 
@@ -33,9 +36,21 @@ class OutputSet {
  public:
   /// `who` prefixes every error message ("orientcheck accuracy").
   explicit OutputSet(std::string who) : who_(std::move(who)) {}
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  /// A staging directory never committed is removed.
+  ~OutputSet() {
+    std::error_code ec;
+    for (const StagedDir& d : dirs_) std::filesystem::remove_all(d.staging, ec);
+  }
 
   /// Stage `content` for `path` (written only by commit()).
   void add(std::string path, std::string content) { staged_.push_back({std::move(path), std::move(content)}); }
+
+  /// Stage a directory: `staging` (complete, in the same directory as `target`) replaces
+  /// `target` on commit, after every file is ready; until then `target` is untouched. The
+  /// OutputSet owns `staging` from here on (removed on failure, or if never committed).
+  void add_directory(std::string target, std::string staging) { dirs_.push_back({std::move(target), std::move(staging)}); }
 
   /// Write every staged file, then replace the targets; on failure print why and return false,
   /// having replaced nothing (unless a rename itself fails midway, which is reported by name).
@@ -45,8 +60,12 @@ class OutputSet {
   struct Staged {
     std::string path, content;
   };
+  struct StagedDir {
+    std::string target, staging;
+  };
   std::string who_;
   std::vector<Staged> staged_;
+  std::vector<StagedDir> dirs_;
 };
 
 namespace output_detail {
@@ -81,6 +100,8 @@ inline bool OutputSet::commit() {
     std::error_code ec;
     for (const Plan& p : plans)
       if (!p.tmp.empty()) fs::remove(p.tmp, ec);
+    for (const StagedDir& d : dirs_) fs::remove_all(d.staging, ec);
+    dirs_.clear();
     return false;
   };
   // 1. Decide every target; refuse what must not be replaced, before writing anything.
@@ -110,6 +131,11 @@ inline bool OutputSet::commit() {
         return fail(s.path + " is a dangling symlink: refusing to write there; nothing was written");
     }
     plans.push_back(std::move(p));
+  }
+  for (const StagedDir& d : dirs_) {
+    struct stat st {};
+    if (::stat(d.target.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+      return fail(d.target + " exists and is not a directory: refusing to replace it; nothing was written");
   }
   // 2. Write every regular output to a unique temporary beside its target.
   for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -154,6 +180,27 @@ inline bool OutputSet::commit() {
     }
     p.tmp.clear();
   }
+  // 5. Swap in the staged directories: the old one is moved aside, the new one renamed in, the
+  //    old one removed.
+  for (std::size_t i = 0; i < dirs_.size(); ++i) {
+    const StagedDir& d = dirs_[i];
+    std::error_code ec;
+    const fs::path target(d.target);
+    const fs::path aside = (target.has_parent_path() ? target.parent_path() : fs::path(".")) /
+                           ("." + target.filename().string() + ".old-" + std::to_string(::getpid()));
+    fs::remove_all(aside, ec);
+    const bool had = fs::exists(target, ec);
+    if (had && ::rename(d.target.c_str(), aside.c_str()) != 0)
+      return fail("cannot move " + d.target + " aside: " + std::strerror(errno) + "; the files were replaced, the directory not");
+    if (::rename(d.staging.c_str(), d.target.c_str()) != 0) {
+      const int saved = errno;
+      if (had) ::rename(aside.c_str(), d.target.c_str());
+      return fail("cannot move " + d.staging + " to " + d.target + ": " + std::strerror(saved) +
+                  "; the files were replaced, the directory not");
+    }
+    fs::remove_all(aside, ec);
+  }
+  dirs_.clear();
   return true;
 }
 

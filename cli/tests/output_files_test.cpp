@@ -95,6 +95,60 @@ TEST_F(OutputFiles, FifoIsWrittenThroughNotReplaced) {
   EXPECT_TRUE(fs::is_fifo(fifo));
 }
 
+// The devices themselves, as the issue named them: /dev/null is written through and stays a
+// character device (before, as root, --json /dev/null replaced it with a regular file); /dev/full
+// is written through too, and its ENOSPC is a failed write that replaces nothing.
+TEST_F(OutputFiles, DevNullIsWrittenThroughAndStaysADevice) {
+  EXPECT_TRUE(write_atomically("/dev/null", "discarded", "test"));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
+TEST_F(OutputFiles, DevFullFailsAndReplacesNothing) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const fs::path other = dir / "other.json";
+  std::ofstream(other) << "old";
+  OutputSet out("test");
+  out.add(other.string(), "new");
+  out.add("/dev/full", "a write that cannot succeed");
+  EXPECT_FALSE(out.commit());
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  EXPECT_EQ(read(other), "old");
+  EXPECT_EQ(temporaries(), 0);
+}
+
+// A staged directory (conformance's repro/) is swapped in with the files, and only if they all
+// could be written: before, the repro directory was replaced before the Markdown failed.
+TEST_F(OutputFiles, StagedDirectoryIsSwappedInWithTheFiles) {
+  fs::create_directories(dir / "repro");
+  std::ofstream(dir / "repro" / "old.cpp") << "old";
+  fs::create_directories(dir / ".repro.staging");
+  std::ofstream(dir / ".repro.staging" / "new.cpp") << "new";
+  OutputSet out("test");
+  out.add((dir / "report.json").string(), "{}");
+  out.add_directory((dir / "repro").string(), (dir / ".repro.staging").string());
+  EXPECT_TRUE(out.commit());
+  EXPECT_TRUE(fs::exists(dir / "repro" / "new.cpp"));
+  EXPECT_FALSE(fs::exists(dir / "repro" / "old.cpp"));
+  EXPECT_FALSE(fs::exists(dir / ".repro.staging"));
+  EXPECT_EQ(read(dir / "report.json"), "{}");
+  EXPECT_EQ(temporaries(), 0);
+}
+
+TEST_F(OutputFiles, StagedDirectoryIsNotSwappedInWhenAFileFails) {
+  fs::create_directories(dir / "repro");
+  std::ofstream(dir / "repro" / "old.cpp") << "old";
+  fs::create_directories(dir / ".repro.staging");
+  std::ofstream(dir / ".repro.staging" / "new.cpp") << "new";
+  fs::create_directories(dir / "report.md");  // a directory: the Markdown cannot be written
+  OutputSet out("test");
+  out.add((dir / "report.md").string(), "# report");
+  out.add_directory((dir / "repro").string(), (dir / ".repro.staging").string());
+  EXPECT_FALSE(out.commit());
+  EXPECT_TRUE(fs::exists(dir / "repro" / "old.cpp"));
+  EXPECT_FALSE(fs::exists(dir / "repro" / "new.cpp"));
+  EXPECT_FALSE(fs::exists(dir / ".repro.staging"));  // the staging directory is removed
+}
+
 TEST_F(OutputFiles, AFailingOutputReplacesNoneOfTheOthers) {
   const fs::path first = dir / "first.json";
   std::ofstream(first) << "old";

@@ -1,0 +1,47 @@
+# RC_PARAMS is honoured only where documented (issue 13): a reproduce= line left in the
+# environment changed what `conformance` ran (every property it did not name ran no case).
+#   cmake -DTOOL=<orientcheck> -DUSER_GATE=<gate_user_test> -DDATA=<cli/tests/gate> -DOUT=<dir> -P CheckRcParams.cmake
+# 1. The gate replays it, as documented (reports/README.md), and says so on stdout.
+# 2. conformance refuses it: exit 2, nothing written.
+# 3. conformance does not use any other key either: it says so, runs at --seed, and records the
+#    value in its provenance (rc_params_not_used).
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+unset(ENV{RC_PARAMS})
+function(run code)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL code)
+    message(FATAL_ERROR "expected exit ${code}, got ${rc}: ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+  set(last_out "${out}" PARENT_SCOPE)
+  set(last_err "${err}" PARENT_SCOPE)
+endfunction()
+run(1 "${USER_GATE}" --budgets "${DATA}/user_gate_violated.toml")
+if(NOT last_out MATCHES "reproduce: RC_PARAMS=\"(reproduce=[^\"]+)\"")
+  message(FATAL_ERROR "the violation has no reproduce line:\n${last_out}")
+endif()
+set(line "${CMAKE_MATCH_1}")
+set(ENV{RC_PARAMS} "${line}")
+run(1 "${USER_GATE}" --budgets "${DATA}/user_gate_violated.toml")
+if(NOT last_out MATCHES "replaying RC_PARAMS reproduce=: only the properties it names ran")
+  message(FATAL_ERROR "the gate's replay does not say it is one:\n${last_out}")
+endif()
+set(conformance "${TOOL}" conformance --libraries orient --precisions float --properties double_cover.rotate --cases 5
+    --repro-dir - --markdown -)
+run(2 ${conformance} --json "${OUT}/never.json")
+if(NOT last_err MATCHES "RC_PARAMS has reproduce=" OR EXISTS "${OUT}/never.json")
+  message(FATAL_ERROR "conformance did not refuse RC_PARAMS reproduce= (or wrote its JSON):\n${last_err}")
+endif()
+set(ENV{RC_PARAMS} "seed=5 max_success=3")
+run(0 ${conformance} --json "${OUT}/c.json")
+unset(ENV{RC_PARAMS})
+if(NOT last_err MATCHES "RC_PARAMS=\"seed=5 max_success=3\" not used \\(properties run at --seed 20261213, --cases 5\\)")
+  message(FATAL_ERROR "conformance does not say RC_PARAMS is not used:\n${last_err}")
+endif()
+file(READ "${OUT}/c.json" doc)
+string(JSON recorded GET "${doc}" provenance rc_params_not_used)
+string(JSON seed GET "${doc}" provenance seed)
+if(NOT recorded STREQUAL "seed=5 max_success=3" OR NOT seed STREQUAL "20261213")
+  message(FATAL_ERROR "provenance: rc_params_not_used '${recorded}', seed ${seed}")
+endif()
+message(STATUS "RC_PARAMS: the gate replays and says so; conformance refuses reproduce= and records other keys as not used")
