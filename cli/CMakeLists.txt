@@ -98,7 +98,8 @@ foreach(bad IN ITEMS "threads_2147483647_aborted;--threads;2147483647"
   set_tests_properties(reliability_accuracy_${name} PROPERTIES LABELS reliability)
 endforeach()
 foreach(case IN ITEMS same_shard_twice full_run_plus_a_shard shards_of_different_n missing_shard other_samples
-                     garbage_max_and_negative_count duplicate_key_in_one_file good_merge_keeps_drift_and_command)
+                     garbage_max_and_negative_count duplicate_key_in_one_file good_merge_keeps_drift_and_command
+                     certificate_of_another_shard_kept)
   add_test(NAME reliability_merge_${case}
     COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reliability-merge-${case}
             -DCASE=${case} -P ${PROJECT_SOURCE_DIR}/cmake/CheckMergeRejects.cmake)
@@ -178,6 +179,17 @@ add_test(NAME reliability_rc_params_reproduce_changed_what_conformance_ran
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
           -DUSER_GATE=$<TARGET_FILE:gate_user_test> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reliability-rc-params -P ${PROJECT_SOURCE_DIR}/cmake/CheckRcParams.cmake)
 set_tests_properties(reliability_rc_params_reproduce_changed_what_conformance_ran PROPERTIES LABELS reliability TIMEOUT 300)
+# Every reported maximum lies inside its own certificate: the committed study and a fresh small run
+# of every method in every study that certifies.
+add_executable(certified_maximum_test tests/certified_maximum_test.cpp)
+target_link_libraries(certified_maximum_test PRIVATE GTest::gtest nlohmann_json::nlohmann_json orientcheck_warnings)
+add_test(NAME reliability_accuracy_small_run_of_every_method
+  COMMAND $<TARGET_FILE:orientcheck> accuracy --precision float,float+fma,double --study approximation,rounding,search
+          --samples 2000 --grid 32 --grid-t 16 --json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
+set_tests_properties(reliability_accuracy_small_run_of_every_method PROPERTIES LABELS reliability FIXTURES_SETUP certified_run TIMEOUT 900)
+add_test(NAME reliability_accuracy_maximum_outside_its_certificate
+  COMMAND certified_maximum_test ${PROJECT_SOURCE_DIR}/reports/accuracy.json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
+set_tests_properties(reliability_accuracy_maximum_outside_its_certificate PROPERTIES LABELS reliability FIXTURES_REQUIRED certified_run)
 # conformance stages its repro directory with the JSON and the Markdown: a failed run leaves it.
 add_test(NAME reliability_conformance_failed_markdown_replaced_the_repro_dir
   COMMAND ${CMAKE_COMMAND} -DPREVIOUS=${CMAKE_CURRENT_BINARY_DIR}/reliability-conf-repro/repro/kept.txt

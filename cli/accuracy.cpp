@@ -151,14 +151,18 @@ json result_json(const acc::StudyResult& r) {
         {"upper", r.certified_upper},
         {"width", r.certified_width},
         {"how", r.study == "approximation" ? "MPFI enclosure (" + bits + " bits) of the formula's exact-arithmetic error at the refined (alpha, t)"
-                : r.study == "search"      ? "MPFI enclosure (" + bits + " bits) of the angle error at the worst input found"
-                                           : "MPFI enclosure (" + bits + " bits) of the worst sample's angle error"}};
+                : r.study == "search"      ? "MPFI enclosure (" + bits + " bits) of the angle error at the worst input found; angle_error_max is its midpoint"
+                                           : "MPFI enclosure (" + bits + " bits) of the worst sample's angle error; angle_error_max is its midpoint"}};
+    // The value the engine's cheap reference gave before certification (study.hpp says why it differs).
+    if (r.engine_angle_max >= 0) j["angle_error_max_certified"]["engine_reference_value"] = r.engine_angle_max;
   }
   json state;
   for (int i = 0; i < 5; ++i) state[metric_names[i]] = stat_state(metric(m, i));
   if (r.study == "approximation") state["refined"] = {{"max", hex(r.refined_angle_max)}, {"alpha", hex(r.refined_alpha)}, {"t", hex(r.refined_t)}};
-  if (r.certified)
+  if (r.certified) {
     state["certified"] = {{"lower", hex(r.certified_lower)}, {"upper", hex(r.certified_upper)}, {"width", hex(r.certified_width)}};
+    if (r.engine_angle_max >= 0) state["certified"]["engine"] = hex(r.engine_angle_max);
+  }
   j["state"] = state;  // exact accumulators: what `orientcheck accuracy merge` adds up
   return j;
 }
@@ -184,6 +188,14 @@ acc::StudyResult result_from(const json& j) {
     r.certified_lower = from_hex(j.at("state").at("certified").at("lower"));
     r.certified_upper = from_hex(j.at("state").at("certified").at("upper"));
     r.certified_width = from_hex(j.at("state").at("certified").at("width"));
+    if (j.at("state").at("certified").contains("engine")) r.engine_angle_max = from_hex(j.at("state").at("certified").at("engine"));
+    // The reported maximum is the certified value: a file where it lies outside its enclosure
+    // is not one this version wrote.
+    const double reported = r.metrics.angle.max;
+    if (r.study != "approximation" && !(r.certified_lower <= reported && reported <= r.certified_upper))
+      throw std::runtime_error(r.method + " " + r.precision + " " + r.study + " " + r.range +
+                               ": the maximum lies outside its certified enclosure (a file from before the maximum was the "
+                               "certified value: regenerate it)");
   }
   return r;
 }
@@ -630,12 +642,14 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
         } else {
           it->second.metrics.merge(x.metrics);
           it->second.samples = it->second.metrics.angle.count + it->second.metrics.angle.nan_count;
-          // The certificate belongs to the maximum: keep the one of the file the maximum came from.
-          if (x.certified && it->second.metrics.angle.worst_index == x.metrics.angle.worst_index) {
-            it->second.certified = true;
+          // The certificate belongs to the maximum: keep the one of the file the maximum came from
+          // (none if that file's maximum was not certified).
+          if (it->second.metrics.angle.worst_index == x.metrics.angle.worst_index) {
+            it->second.certified = x.certified;
             it->second.certified_lower = x.certified_lower;
             it->second.certified_upper = x.certified_upper;
             it->second.certified_width = x.certified_width;
+            it->second.engine_angle_max = x.engine_angle_max;
           }
           if (x.refined_angle_max > it->second.refined_angle_max) {
             it->second.refined_angle_max = x.refined_angle_max;

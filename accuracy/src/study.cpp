@@ -212,6 +212,9 @@ void certify_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T& t, St
   r.certified_lower = b.lower;
   r.certified_upper = b.upper;
   r.certified_width = b.width;
+  // The reported maximum is the certified value (study.hpp, StudyResult::engine_angle_max).
+  r.engine_angle_max = r.metrics.angle.max;
+  r.metrics.angle.max = b.lower + (b.upper - b.lower) / 2;
 }
 
 /// certify_at for the worst sample of a rounding run.
@@ -408,10 +411,13 @@ StudyResult run_search(const Method& m, const RoundingConfig& c, const SearchCon
     certify_at<T>(f, Q<T>{x[0], x[1], x[2], x[3]}, Q<T>{x[4], x[5], x[6], x[7]}, x[8], out);
   }
   out.samples = out.metrics.angle.count + out.metrics.angle.nan_count;  // the starts (evaluations are in `how`)
+  // The growth compares like with like: the search's and the rounding study's maxima by the same
+  // (engine) reference, before certification.
+  const double found = out.engine_angle_max >= 0 ? out.engine_angle_max : out.metrics.angle.max;
   out.how = std::to_string(evaluations) + " evaluations: hill-climb in ulp steps (1..256) of the 9 inputs from the " + std::to_string(ranked.size()) +
             " worst of " + std::to_string(c.samples) + " rounding samples, " + std::to_string(sc.evaluations) +
             " evaluations each, inputs kept unit to 2 eps; the rounding study's maximum was " + hex(start_max) +
-            (start_max > 0 && out.metrics.angle.max > 0 ? ", grown by a factor " + std::to_string(out.metrics.angle.max / start_max) : "");
+            (start_max > 0 && found > 0 ? ", grown by a factor " + std::to_string(found / start_max) : "");
   return out;
 }
 

@@ -36,8 +36,8 @@ do for [format in "svg png"] {
   set label "1° = 0.0175 rad" at graph 0.008, first 0.0174533 left offset 0,0.6 font ",9" tc rgb "#505050" boxed front noenhanced
   set arrow from graph 0, first 4.93785e-07 to graph 1, first 4.93785e-07 nohead dt 3 lw 2 lc rgb "#303030" back
   set label "float rounding floor (slerp, sampled) (4.94e-07 rad)" at graph 0.992, first 4.93785e-07 right offset 0,0.65 font ",9" tc rgb "#303030" boxed front noenhanced
-  set arrow from graph 0, first 6.90291e-16 to graph 1, first 6.90291e-16 nohead dt 5 lw 2 lc rgb "#303030" back
-  set label "double rounding floor (slerp, sampled) (6.90e-16 rad)" at graph 0.992, first 6.90291e-16 right offset 0,0.65 font ",9" tc rgb "#303030" boxed front noenhanced
+  set arrow from graph 0, first 6.90529e-16 to graph 1, first 6.90529e-16 nohead dt 5 lw 2 lc rgb "#303030" back
+  set label "double rounding floor (slerp, sampled) (6.91e-16 rad)" at graph 0.992, first 6.90529e-16 right offset 0,0.65 font ",9" tc rgb "#303030" boxed front noenhanced
   plot "data/error_vs_angle_all.dat" using 1:2 with lines lc rgb "#b8860b" dt 2 lw 1.2 title "lerp" noenhanced, \
        "data/error_vs_angle_all.dat" using 1:3 with lines lc rgb "#b8860b" dt 1 lw 1.2 title "nlerp" noenhanced, \
        "data/error_vs_angle_all.dat" using 1:4 with lines lc rgb "#e31a1c" dt 1 lw 1.2 title "blow_article" noenhanced, \

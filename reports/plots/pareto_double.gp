@@ -44,15 +44,15 @@ do for [format in "svg png"] {
   set label 15 "eberly_restricted_10" at 24.7037,1.09735e-12 left font ",8" tc rgb "#000000" noenhanced front
   set label 16 "eberly_restricted_11" at 28.4158,1.40524e-13 left font ",8" tc rgb "#000000" noenhanced front
   set label 17 "eberly_restricted_12" at 30.0457,1.85468e-14 left font ",8" tc rgb "#000000" noenhanced front
-  set label 18 "glm.slerp" at 35.8514,6.39823e-16 right font ",8" tc rgb "#505050" noenhanced front
-  set label 19 "slerp_textbook" at 39.9262,1.5651e-15 center font ",8" tc rgb "#000000" noenhanced front
+  set label 18 "glm.slerp" at 35.8514,6.39973e-16 right font ",8" tc rgb "#505050" noenhanced front
+  set label 19 "slerp_textbook" at 39.9262,1.56517e-15 center font ",8" tc rgb "#000000" noenhanced front
   set label 20 "nlerp" at 4.89887,0.142229 left font ",8" tc rgb "#000000" noenhanced front
   set label 21 "blow_article" at 9.80599,0.0184203 left font ",8" tc rgb "#000000" noenhanced front
   set label 22 "kapoulkine_k1" at 11.7527,0.00109566 left font ",8" tc rgb "#000000" noenhanced front
   set label 23 "eberly_8" at 16.5347,1.76232e-05 left font ",8" tc rgb "#000000" noenhanced front
   set label 24 "polyslerp_4" at 17.4049,2.41384e-06 right font ",8" tc rgb "#000000" noenhanced front
-  set label 25 "eigen.slerp" at 44.6123,6.12789e-16 left font ",8" tc rgb "#505050" noenhanced front
-  set label 26 "slerp" at 91.2194,6.90291e-16 left font ",8" tc rgb "#000000" noenhanced front
+  set label 25 "eigen.slerp" at 44.6123,6.12817e-16 left font ",8" tc rgb "#505050" noenhanced front
+  set label 26 "slerp" at 91.2194,6.90529e-16 left font ",8" tc rgb "#000000" noenhanced front
   set label 27 "assimp.slerp" at 38.3346,1.79267e-07 left font ",8" tc rgb "#505050" noenhanced front
   set label 28 "osg.slerp" at 45.8182,2.85197e-09 left font ",8" tc rgb "#505050" noenhanced front
   set label 29 "bullet.slerp" at 46.8565,3.09043e-08 right font ",8" tc rgb "#505050" noenhanced front

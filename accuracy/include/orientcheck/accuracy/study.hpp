@@ -55,9 +55,16 @@ struct StudyResult {
   // below; certified is false if some branch of the formula could not be decided in intervals).
   // Rounding and search studies: the maximum's angle error re-evaluated in MPFI (certify.hpp):
   // an enclosure. Approximation study: the enclosure of the refined maximum (above).
+  // Where a rounding or search maximum is certified, the reported maximum (metrics.angle.max) IS
+  // the certified value — the enclosure's midpoint, rounded to double — so no number reported
+  // lies outside its own enclosure. The engine's cheap reference (long double for float and
+  // double results) agrees with it only to ~1e-3 relative for double results (an angle error
+  // of 1e-16 against a reference of 1e-19), which put 538 of 727 committed maxima outside their
+  // enclosures; that value is kept in engine_angle_max for the record (-1: none).
   bool certified = false;
   double certified_lower = 0, certified_upper = 0;
   double certified_width = 0;  // the MPFI interval's own width (upper - lower adds the rounding to double)
+  double engine_angle_max = -1;
 };
 
 /// The two ranges: "full" (rotations up to 180°) and "le90" (rotations <= 90°, |p·q| >= cos 45°).
