@@ -1,5 +1,11 @@
 # orientcheck — property-based verification and accuracy study suite for 3D orientation math.
 cmake_minimum_required(VERSION 3.20)
+# The default build is Release at -O2 (not CMake's -O3), without debug info: the reports were
+# measured at -O2, and -g made every catalogue translation unit ~50 % slower to compile (43 s
+# against 29 s for catalogue_eigen_float.cpp, measured) without changing the code generated.
+# Set before project(), this is only the cache's initial value: -DCMAKE_CXX_FLAGS_RELEASE=...
+# or -DCMAKE_BUILD_TYPE=RelWithDebInfo (for a debugger) still choose otherwise.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of the Release build (orientcheck: -O2, as its reports were measured)")
 project(orientcheck VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -7,7 +13,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -39,6 +45,14 @@ endif()
 if(ORIENTCHECK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's manual (Instrumentation Options): "sanitizers tend to increase the rate of false
+  # positive warnings, most notably those around -Wmaybe-uninitialized. We recommend against
+  # combining -Werror and [the use of] sanitizers." Seen here: GCC 12 at -O1 with ASan flags
+  # libstdc++'s own std::regex (std_function.h) in report_plots_test. That one warning stays a
+  # warning in the sanitizer build; the normal build keeps it an error.
+  if(ORIENTCHECK_WERROR AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(orientcheck_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 # ---- dependencies (Debian packages, installed by scripts/setup) -------------------------------
@@ -47,6 +61,43 @@ find_package(Boost 1.74 REQUIRED)
 find_package(MPFR REQUIRED)   # cmake/FindMPFR.cmake: MPFR, MPFI and GMP (no CMake config in Debian)
 include(GoogleTest)
 enable_testing()
+
+# orientcheck_gtest(<target> [PROPERTIES ...] [DISCOVERY_TIMEOUT s] [SANITIZED_SHARDS n]): the
+# CTest tests of a GoogleTest binary. Normally one CTest test per GoogleTest test
+# (gtest_discover_tests). In a sanitizer build, one CTest test for the whole binary, or n
+# (GoogleTest's own sharding) for a long one: a sanitized process takes ~0.5 s to start (seen:
+# 2964 tests of 0.5 s each, 12 min on 2 cores, almost all of it start-up), and the binary
+# reports which of its tests failed.
+function(orientcheck_gtest target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DISCOVERY_TIMEOUT;SANITIZED_SHARDS" "PROPERTIES")
+  if(ORIENTCHECK_SANITIZE)
+    set(shards 1)
+    if(arg_SANITIZED_SHARDS)
+      set(shards ${arg_SANITIZED_SHARDS})
+    endif()
+    math(EXPR last "${shards} - 1")
+    foreach(i RANGE 0 ${last})
+      set(name ${target})
+      if(shards GREATER 1)
+        set(name ${target}_shard${i})
+      endif()
+      add_test(NAME ${name} COMMAND ${target})
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${i}")
+      if(arg_PROPERTIES)
+        set_tests_properties(${name} PROPERTIES ${arg_PROPERTIES})
+      endif()
+    endforeach()
+  else()
+    set(pass)
+    if(arg_PROPERTIES)
+      list(APPEND pass PROPERTIES ${arg_PROPERTIES})
+    endif()
+    if(arg_DISCOVERY_TIMEOUT)
+      list(APPEND pass DISCOVERY_TIMEOUT ${arg_DISCOVERY_TIMEOUT})
+    endif()
+    gtest_discover_tests(${target} ${pass})
+  endif()
+endfunction()
 
 # mpfr_float and mpfi_float from Boost.Multiprecision, with the libraries they need.
 add_library(orientcheck_multiprecision INTERFACE)

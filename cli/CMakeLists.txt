@@ -29,12 +29,12 @@ set_source_files_properties(main.cpp conformance.cpp bad_input_survey.cpp accura
 add_executable(report_plots_test tests/report_plots_test.cpp report_plots.cpp)
 target_link_libraries(report_plots_test PRIVATE orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
                                                 GTest::gtest_main orientcheck_warnings)
-gtest_discover_tests(report_plots_test PROPERTIES LABELS accuracy)
+orientcheck_gtest(report_plots_test PROPERTIES LABELS accuracy)
 add_executable(report_tables_test tests/report_tables_test.cpp report_tables.cpp)
 target_link_libraries(report_tables_test PRIVATE orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
                                                  orientcheck_warnings GTest::gtest_main)
 set_source_files_properties(tests/report_plots_test.cpp tests/report_tables_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
-gtest_discover_tests(report_tables_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
+orientcheck_gtest(report_tables_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
 
 # The gate's contract (label gate, cmake/CheckGate.cmake): malformed budgets exit 2 naming file and
 # line, a planted violation exits 1 first in the summary and in valid JUnit XML, diff reports a
@@ -51,9 +51,18 @@ set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300)
 
 # The small conformance run of CTest label conformance: every backend and property at 20 cases,
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
+# In a sanitizer build (-O0, CI's reduced size) one run, in float, with a search of 10: two runs
+# of both precisions with a search of 40 took 378 s there, one run of both 173 s (the
+# determinism of the report is the normal build's to check; double runs the same templates).
+# The cases stay at 20: at 5, orient's known-defective slide-46 literal happened to pass
+# interp.shortest_path in double, which the run reports as a failure of orient's core.
+set(conformance_run_size -DCASES=20 -DSEARCH=40)
+if(ORIENTCHECK_SANITIZE)
+  set(conformance_run_size -DCASES=20 -DSEARCH=10 -DRUNS=a -DPRECISIONS=float)
+endif()
 add_test(NAME conformance_small_run
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/conformance-run
-          -DCASES=20 -DSEARCH=40 -P ${PROJECT_SOURCE_DIR}/cmake/CheckConformanceRun.cmake)
+          ${conformance_run_size} -P ${PROJECT_SOURCE_DIR}/cmake/CheckConformanceRun.cmake)
 set_tests_properties(conformance_small_run PROPERTIES LABELS conformance TIMEOUT 1200)
 foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--no-such-flag" "--properties;nosuchlaw")
   string(REPLACE ";" "_" name "${bad}")
@@ -87,7 +96,7 @@ set_tests_properties(accuracy_merge_rejects_malformed PROPERTIES LABELS accuracy
 add_executable(output_files_test tests/output_files_test.cpp)
 target_include_directories(output_files_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(output_files_test PRIVATE GTest::gtest_main orientcheck_warnings)
-gtest_discover_tests(output_files_test PROPERTIES LABELS reliability)
+orientcheck_gtest(output_files_test PROPERTIES LABELS reliability)
 foreach(bad IN ITEMS "threads_2147483647_aborted;--threads;2147483647"
                      "grid_50000_by_50000_overflowed_int;--study;approximation;--grid;50000;--grid-t;50000"
                      "grid_100000_by_20000_asked_for_48_GB;--study;approximation;--grid;100000;--grid-t;20000")
@@ -122,6 +131,14 @@ add_test(NAME reliability_conformance_failed_markdown_replaced_the_json
           "-DCOMMAND=$<TARGET_FILE:orientcheck>;conformance;--libraries;orient;--precisions;float;--properties;double_cover.rotate;--cases;5;--repro-dir;-;--json;${CMAKE_CURRENT_BINARY_DIR}/reliability-conf/prev.json;--markdown;/proc/no-such-dir/x.md"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckNothingReplaced.cmake)
 set_tests_properties(reliability_conformance_failed_markdown_replaced_the_json PROPERTIES LABELS reliability)
+# report commits every file of the report together: one it cannot write (study.tex, here a
+# directory) leaves study.md as it was (it wrote file by file: a failure or a kill left a mix).
+set(rel_report ${CMAKE_CURRENT_BINARY_DIR}/reliability-report)
+add_test(NAME reliability_report_failed_output_replaced_the_others
+  COMMAND ${CMAKE_COMMAND} -DPREVIOUS=${rel_report}/study.md -DBLOCK=${rel_report}/study.tex
+          "-DCOMMAND=$<TARGET_FILE:orientcheck>;report;--accuracy;${PROJECT_SOURCE_DIR}/reports/accuracy.json;--conformance;${PROJECT_SOURCE_DIR}/reports/conformance.json;--bench;${PROJECT_SOURCE_DIR}/reports/bench.json;--fits;${PROJECT_SOURCE_DIR}/reports/fits.json;--out-dir;${rel_report}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNothingReplaced.cmake)
+set_tests_properties(reliability_report_failed_output_replaced_the_others PROPERTIES LABELS reliability)
 # A CLI test of one defect: reliability_<name>, exit <code>, output matching <regex> ("-": any).
 #   orientcheck_reliability_test(<name> <code> <regex> <args>...)
 set(rel_data ${CMAKE_CURRENT_SOURCE_DIR}/tests/gate/reliability)
@@ -183,9 +200,14 @@ set_tests_properties(reliability_rc_params_reproduce_changed_what_conformance_ra
 # of every method in every study that certifies.
 add_executable(certified_maximum_test tests/certified_maximum_test.cpp)
 target_link_libraries(certified_maximum_test PRIVATE GTest::gtest nlohmann_json::nlohmann_json orientcheck_warnings)
+# (500 samples in a sanitizer build: 2000 took 91 s there.)
+set(certified_run_samples 2000)
+if(ORIENTCHECK_SANITIZE)
+  set(certified_run_samples 500)
+endif()
 add_test(NAME reliability_accuracy_small_run_of_every_method
   COMMAND $<TARGET_FILE:orientcheck> accuracy --precision float,float+fma,double --study approximation,rounding,search
-          --samples 2000 --grid 32 --grid-t 16 --json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
+          --samples ${certified_run_samples} --grid 32 --grid-t 16 --json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
 set_tests_properties(reliability_accuracy_small_run_of_every_method PROPERTIES LABELS reliability FIXTURES_SETUP certified_run TIMEOUT 900)
 add_test(NAME reliability_accuracy_maximum_outside_its_certificate
   COMMAND certified_maximum_test ${PROJECT_SOURCE_DIR}/reports/accuracy.json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
@@ -217,14 +239,22 @@ target_include_directories(repro_test PRIVATE $<TARGET_PROPERTY:orientcheck_prop
 target_compile_definitions(repro_test PRIVATE "ORIENTCHECK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
                                               "ORIENTCHECK_REPRO_SCRATCH=\"${CMAKE_CURRENT_BINARY_DIR}/repro-test\"")
 set_source_files_properties(tests/repro_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
-gtest_discover_tests(repro_test PROPERTIES LABELS conformance TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+orientcheck_gtest(repro_test PROPERTIES LABELS conformance TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+
+# The planted defects crash a probe's child process with SIGSEGV on purpose, and the tests check
+# that the survey says "signal 11". ASan's own SEGV handler would turn the crash into its report
+# and an abort (signal 6): in a sanitizer build these tests run with ASan's handle_segv=0.
+set(planted_crash_env)
+if(ORIENTCHECK_SANITIZE)
+  set(planted_crash_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:handle_segv=0")
+endif()
 
 # The bad-input survey: probes in child processes, graded against documented results.
 add_executable(bad_input_survey_test tests/bad_input_survey_test.cpp bad_input_survey.cpp)
 target_include_directories(bad_input_survey_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bad_input_survey_test PRIVATE orientcheck_properties fmt::fmt nlohmann_json::nlohmann_json
                                                     GTest::gtest_main orientcheck_warnings)
-gtest_discover_tests(bad_input_survey_test PROPERTIES LABELS conformance)
+orientcheck_gtest(bad_input_survey_test PROPERTIES LABELS conformance ${planted_crash_env})
 
 # The conformance report's sections: a backend with one planted defect per category (documented
 # convention, a second defective Euler convention, a zero quaternion, a defect whose shrunk
@@ -236,4 +266,4 @@ target_link_libraries(conformance_planted_test PRIVATE orientcheck_backends orie
 set_source_files_properties(tests/conformance_planted_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # One process for the whole suite: its fixture runs the conformance command once.
 add_test(NAME conformance_planted_defects COMMAND conformance_planted_test)
-set_tests_properties(conformance_planted_defects PROPERTIES LABELS conformance TIMEOUT 600)
+set_tests_properties(conformance_planted_defects PROPERTIES LABELS conformance TIMEOUT 600 ${planted_crash_env})

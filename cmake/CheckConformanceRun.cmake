@@ -1,10 +1,19 @@
 # A small conformance run, twice with the same seed: it must complete (exit 0: orient's own
 # core passes every law; third-party findings do not fail it), write both reports, and give
 # byte-identical JSON and Markdown both times (the report is deterministic).
-#   cmake -DTOOL=<orientcheck> -DOUT=<dir> -DCASES=<n> -DSEARCH=<n> -P CheckConformanceRun.cmake
-# (SEARCH: the worst-case search's random cases and climb evaluations per failed property, small here)
-foreach(run IN ITEMS a b)
-  execute_process(COMMAND "${TOOL}" conformance --cases ${CASES} --search-cases ${SEARCH} --climb ${SEARCH} --repro-dir -
+#   cmake -DTOOL=<orientcheck> -DOUT=<dir> -DCASES=<n> -DSEARCH=<n> [-DRUNS=a] [-DPRECISIONS=float]
+#         -P CheckConformanceRun.cmake
+# (SEARCH: the worst-case search's random cases and climb evaluations per failed property, small
+# here; RUNS=a: one run, no determinism check; PRECISIONS: --precisions)
+if(NOT DEFINED RUNS)
+  set(RUNS a b)
+endif()
+foreach(run IN LISTS RUNS)
+  set(only)
+  if(DEFINED PRECISIONS)
+    set(only --precisions ${PRECISIONS})
+  endif()
+  execute_process(COMMAND "${TOOL}" conformance --cases ${CASES} --search-cases ${SEARCH} --climb ${SEARCH} --repro-dir - ${only}
                           --out-dir "${OUT}/${run}"
                   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
   if(NOT rc EQUAL 0)
@@ -17,6 +26,10 @@ foreach(run IN ITEMS a b)
   endforeach()
 endforeach()
 foreach(f IN ITEMS conformance.json conformance.md)
+  list(FIND RUNS b second_run)
+  if(second_run EQUAL -1)
+    break()
+  endif()
   file(READ "${OUT}/a/${f}" first)
   file(READ "${OUT}/b/${f}" second)
   if(NOT first STREQUAL second)

@@ -28,13 +28,13 @@ target_link_libraries(orientcheck_catalogue INTERFACE orientcheck_properties)
 
 add_executable(core_properties_test tests/core_properties_test.cpp)
 target_link_libraries(core_properties_test PRIVATE orientcheck_core_catalogues orientcheck_warnings GTest::gtest)
-gtest_discover_tests(core_properties_test PROPERTIES LABELS properties DISCOVERY_TIMEOUT 120)
+orientcheck_gtest(core_properties_test PROPERTIES LABELS properties DISCOVERY_TIMEOUT 120 SANITIZED_SHARDS 4)
 
 # The bad-input probes and orient's documented bad-input results.
 add_executable(bad_input_probes_test tests/bad_input_probes_test.cpp)
 target_link_libraries(bad_input_probes_test PRIVATE orientcheck_properties orientcheck_warnings GTest::gtest_main)
 target_compile_definitions(bad_input_probes_test PRIVATE ORIENTCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(bad_input_probes_test PROPERTIES LABELS properties)
+orientcheck_gtest(bad_input_probes_test PROPERTIES LABELS properties)
 
 # The catalogue listing (properties/README.md embeds `orientcheck-properties --markdown`).
 add_executable(orientcheck-properties tools/list_properties.cpp)
@@ -42,13 +42,13 @@ target_link_libraries(orientcheck-properties PRIVATE orientcheck_core_catalogues
 
 add_executable(properties_generators_test tests/generators_test.cpp)
 target_link_libraries(properties_generators_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest GTest::gtest_main)
-gtest_discover_tests(properties_generators_test PROPERTIES LABELS properties)
+orientcheck_gtest(properties_generators_test PROPERTIES LABELS properties)
 
 # Every draw of a property is named: a broken backend is run through the whole catalogue and no
 # counterexample entry may be described by its C++ type. One TU instantiates the catalogue.
 add_executable(named_draws_test tests/named_draws_test.cpp)
 target_link_libraries(named_draws_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest_main)
-gtest_discover_tests(named_draws_test PROPERTIES LABELS properties)
+orientcheck_gtest(named_draws_test PROPERTIES LABELS properties)
 
 add_test(NAME properties_readme_is_current
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
@@ -111,5 +111,5 @@ endif()
 if(ORIENTCHECK_BUILD_CONFORMANCE)
   add_executable(traced_test tests/traced_test.cpp)
   target_link_libraries(traced_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest_main)
-  gtest_discover_tests(traced_test PROPERTIES LABELS conformance)
+  orientcheck_gtest(traced_test PROPERTIES LABELS conformance)
 endif()

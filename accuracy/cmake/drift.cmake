@@ -3,4 +3,4 @@
 add_executable(accuracy_drift_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/drift_test.cpp)
 target_link_libraries(accuracy_drift_test PRIVATE
   orientcheck::accuracy orientcheck_warnings GTest::gtest_main)
-gtest_discover_tests(accuracy_drift_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
+orientcheck_gtest(accuracy_drift_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)

@@ -13,7 +13,9 @@ target_compile_definitions(orientcheck_accuracy INTERFACE ORIENTCHECK_REFERENCE_
 # on other targets the twins are not built and "float+fma" is not offered.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_library(orientcheck_fma_twins SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/fma_methods.cpp)
-  target_compile_options(orientcheck_fma_twins PRIVATE -mfma -ffp-contract=fast)
+  # -O2 whatever the build's own level: GCC contracts a*b+c into an FMA only when it optimizes, so
+  # at -O0 (the sanitizer build of CI) the "contracted" twins would be the plain methods again.
+  target_compile_options(orientcheck_fma_twins PRIVATE -O2 -mfma -ffp-contract=fast)
   set_target_properties(orientcheck_fma_twins PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
   target_link_libraries(orientcheck_fma_twins PRIVATE orient::core orientcheck_warnings)
@@ -32,4 +34,4 @@ endif()
 
 add_executable(accuracy_engine_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_test.cpp)
 target_link_libraries(accuracy_engine_test PRIVATE orientcheck_accuracy_engine orientcheck_warnings GTest::gtest_main)
-gtest_discover_tests(accuracy_engine_test PROPERTIES LABELS accuracy)
+orientcheck_gtest(accuracy_engine_test PROPERTIES LABELS accuracy)

@@ -10,12 +10,12 @@ target_link_libraries(orientcheck-fit PRIVATE orientcheck::accuracy nlohmann_jso
 
 add_executable(accuracy_fit_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/fit_test.cpp)
 target_link_libraries(accuracy_fit_test PRIVATE orientcheck::accuracy orientcheck_warnings GTest::gtest GTest::gtest_main)
-gtest_discover_tests(accuracy_fit_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
+orientcheck_gtest(accuracy_fit_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
 
 # Guarded: if lib/tests/CMakeLists.txt ever lists polyslerp itself, its target wins.
 if(NOT TARGET core_polyslerp_test)
   add_executable(core_polyslerp_test ${PROJECT_SOURCE_DIR}/lib/tests/polyslerp_test.cpp)
   target_link_libraries(core_polyslerp_test PRIVATE
     orient::core orientcheck_multiprecision orientcheck_warnings GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(core_polyslerp_test PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+  orientcheck_gtest(core_polyslerp_test PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 endif()

@@ -4,5 +4,5 @@
 foreach(part IN ITEMS reference certify fast_angle)
   add_executable(accuracy_${part}_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/${part}_test.cpp)
   target_link_libraries(accuracy_${part}_test PRIVATE orientcheck::accuracy orientcheck_warnings GTest::gtest_main)
-  gtest_discover_tests(accuracy_${part}_test PROPERTIES LABELS accuracy)
+  orientcheck_gtest(accuracy_${part}_test PROPERTIES LABELS accuracy)
 endforeach()

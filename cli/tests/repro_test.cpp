@@ -68,6 +68,15 @@ std::string quat_text(const orient::Quat<T>& q) {
   return "(w=" + hex(double(q.w)) + ", x=" + hex(double(q.x)) + ", y=" + hex(double(q.y)) + ", z=" + hex(double(q.z)) + ")";
 }
 
+/// A repro needs its library's compile flags, which CMake writes only for the backends this build
+/// enables (ORIENTCHECK_BACKENDS; the sanitizer build of CI has glm alone): without them the test
+/// is skipped, and says why, never counted as passed.
+#define ORIENTCHECK_REQUIRE_BACKEND(library, precision)                                                  \
+  do {                                                                                                  \
+    if (orientcheck::cli::repro_compile_command(library, precision, "x.cpp", "x").empty())                             \
+      GTEST_SKIP() << library << " " << precision << ": its backend is not enabled in this build";      \
+  } while (false)
+
 /// Finding 4 of the committed report: glm::inverse of w = 2^-123 in float is Inf/NaN (|q|² underflows).
 ReproRequest glm_inverse_tiny() {
   ReproRequest r;
@@ -144,6 +153,7 @@ TEST(Repro, NoTemplateIsSaidNotFaked) {
 }
 
 TEST(Repro, GlmInverseOfATinyQuaternionIsNaN) {
+  ORIENTCHECK_REQUIRE_BACKEND("glm", "float");
   const ReproOutcome o = run(glm_inverse_tiny(), "glm_inverse");
   EXPECT_TRUE(o.generated);
   EXPECT_TRUE(o.compiled);
@@ -158,6 +168,7 @@ TEST(Repro, GlmInverseOfATinyQuaternionIsNaN) {
 }
 
 TEST(Repro, GlmInverseOfAUnitQuaternionAgrees) {
+  ORIENTCHECK_REQUIRE_BACKEND("glm", "float");
   ReproRequest r = glm_inverse_tiny();
   r.inputs = "(w=0x1p+0, x=0x0p+0, y=0x0p+0, z=0x0p+0)";
   r.expected = "(w=0x1p+0, x=-0x0p+0, y=-0x0p+0, z=-0x0p+0)";
@@ -177,6 +188,7 @@ TEST(Repro, GlmInverseOfAUnitQuaternionAgrees) {
 }
 
 TEST(Repro, BulletInverseOfANonUnitQuaternionIsTheConjugate) {
+  ORIENTCHECK_REQUIRE_BACKEND("bullet", "double");
   // Finding 11: btQuaternion::inverse() returns the conjugate, 1 (100 %) off for |q| != 1.
   ReproRequest r;
   r.library = "bullet";
@@ -227,12 +239,14 @@ ReproRequest tf2_rpy() {
 }
 
 TEST(Repro, Tf2GetRpyAtLockIsAnotherRotation) {
+  ORIENTCHECK_REQUIRE_BACKEND("tf2", "double");
   const ReproOutcome o = run(tf2_rpy(), "tf2_rpy");
   EXPECT_TRUE(o.compiled);
   EXPECT_EQ(o.exit_code, 1) << o.log;
 }
 
 TEST(Repro, Tf2GetRpyAwayFromLockAgrees) {
+  ORIENTCHECK_REQUIRE_BACKEND("tf2", "double");
   ReproRequest r = tf2_rpy();
   const orient::Quat<double> q = orient::normalized(orient::Quat<double>{0.9, 0.3, -0.2, 0.1});
   const auto seq = orient::EulerSequence::extrinsic(orient::Axis::x, orient::Axis::y, orient::Axis::z);
@@ -246,6 +260,7 @@ TEST(Repro, Tf2GetRpyAwayFromLockAgrees) {
 }
 
 TEST(Repro, BulletGetEulerZyxOutsideItsRanges) {
+  ORIENTCHECK_REQUIRE_BACKEND("bullet", "float");
   // Finding 38: getEulerZYX's lock branch returns yaw = 2 atan2(...) outside (-pi, pi].
   ReproRequest r;
   r.library = "bullet";
@@ -289,12 +304,14 @@ ReproRequest cglm_slerp() {
 }
 
 TEST(Repro, CglmSlerpOfAntipodalQuaternionsIsZero) {
+  ORIENTCHECK_REQUIRE_BACKEND("cglm", "float");
   const ReproOutcome o = run(cglm_slerp(), "cglm_slerp");
   EXPECT_TRUE(o.compiled);
   EXPECT_EQ(o.exit_code, 1) << o.log;
 }
 
 TEST(Repro, CglmSlerpOfGenericQuaternionsAgrees) {
+  ORIENTCHECK_REQUIRE_BACKEND("cglm", "float");
   ReproRequest r = cglm_slerp();
   const orient::Quat<float> p = orient::normalized(orient::Quat<float>{0.8f, 0.1f, 0.5f, -0.2f});
   const orient::Quat<float> q = orient::normalized(orient::Quat<float>{0.3f, -0.6f, 0.2f, 0.7f});
@@ -312,6 +329,7 @@ TEST(Repro, CglmSlerpOfGenericQuaternionsAgrees) {
 }
 
 TEST(Repro, GlmMixAtTheStartIsNaN) {
+  ORIENTCHECK_REQUIRE_BACKEND("glm", "float");
   // Finding 6: glm::mix(p, q, 0) of nearly antipodal p, q is NaN (glm takes the long way).
   ReproRequest r;
   r.library = "glm";
@@ -330,6 +348,7 @@ TEST(Repro, GlmMixAtTheStartIsNaN) {
 }
 
 TEST(Repro, CglmAxisOfTheIdentityIsZero) {
+  ORIENTCHECK_REQUIRE_BACKEND("cglm", "float");
   // glm_quat_axis of the identity is (0, 0, 0): traced.hpp's "zero axis for the identity" (a wrong branch).
   ReproRequest r;
   r.library = "cglm";

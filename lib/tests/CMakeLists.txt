@@ -8,6 +8,6 @@ foreach(stem IN LISTS ORIENT_CORE_TESTS)
     add_executable(core_${stem}_test ${stem}_test.cpp)
     target_link_libraries(core_${stem}_test PRIVATE
       orient::core orientcheck_multiprecision orientcheck_warnings GTest::gtest GTest::gtest_main)
-    gtest_discover_tests(core_${stem}_test PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+    orientcheck_gtest(core_${stem}_test PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()

@@ -16,7 +16,7 @@ target_link_libraries(orientcheck_assimp INTERFACE assimp::assimp)
 add_executable(assimp_adapter_test tests/assimp_adapter_test.cpp)
 target_link_libraries(assimp_adapter_test PRIVATE orientcheck::properties orientcheck_assimp orientcheck_warnings
                                                   GTest::gtest_main)
-gtest_discover_tests(assimp_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(assimp_adapter_test PROPERTIES LABELS conformance)
 
 add_library(orientcheck_assimp_catalogues STATIC src/catalogue_assimp_float.cpp src/catalogue_assimp_double.cpp)
 target_link_libraries(orientcheck_assimp_catalogues PUBLIC orientcheck_properties PRIVATE orientcheck_assimp

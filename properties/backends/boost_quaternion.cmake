@@ -12,7 +12,7 @@ target_link_libraries(orientcheck_boost_quaternion INTERFACE Boost::headers)
 add_executable(boost_quaternion_adapter_test tests/boost_quaternion_adapter_test.cpp)
 target_link_libraries(boost_quaternion_adapter_test PRIVATE orientcheck::properties orientcheck_boost_quaternion
                                                             orientcheck_warnings GTest::gtest_main)
-gtest_discover_tests(boost_quaternion_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(boost_quaternion_adapter_test PROPERTIES LABELS conformance)
 
 add_library(orientcheck_boost_quaternion_catalogues STATIC src/catalogue_boost_quaternion_float.cpp
                                                            src/catalogue_boost_quaternion_double.cpp)

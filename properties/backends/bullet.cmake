@@ -38,7 +38,7 @@ endforeach()
 add_executable(bullet_adapter_test $<TARGET_OBJECTS:orientcheck_bullet_float_test_objects>
                                    $<TARGET_OBJECTS:orientcheck_bullet_double_test_objects>)
 target_link_libraries(bullet_adapter_test PRIVATE orientcheck::properties orientcheck_bullet_double GTest::gtest_main)
-gtest_discover_tests(bullet_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(bullet_adapter_test PROPERTIES LABELS conformance)
 
 # The catalogues, one object file per precision.
 foreach(precision IN ITEMS float double)

@@ -16,7 +16,7 @@ target_include_directories(orientcheck_cglm SYSTEM INTERFACE ${ORIENTCHECK_CGLM_
 add_executable(cglm_adapter_test tests/cglm_adapter_test.cpp)
 target_link_libraries(cglm_adapter_test PRIVATE orientcheck::properties orientcheck_cglm orientcheck_warnings
                                                 GTest::gtest_main)
-gtest_discover_tests(cglm_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(cglm_adapter_test PROPERTIES LABELS conformance)
 
 add_library(orientcheck_cglm_catalogues STATIC src/catalogue_cglm_float.cpp)
 target_link_libraries(orientcheck_cglm_catalogues PUBLIC orientcheck_properties PRIVATE orientcheck_cglm orientcheck_warnings)

@@ -10,4 +10,4 @@ target_link_libraries(orientcheck_eigen_catalogues PUBLIC orientcheck_properties
 
 add_executable(eigen_adapter_test tests/eigen_adapter_test.cpp)
 target_link_libraries(eigen_adapter_test PRIVATE orientcheck::properties Eigen3::Eigen orientcheck_warnings GTest::gtest_main)
-gtest_discover_tests(eigen_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(eigen_adapter_test PROPERTIES LABELS conformance)

@@ -12,7 +12,7 @@ target_link_libraries(orientcheck_glm INTERFACE glm::glm)
 add_executable(glm_adapter_test tests/glm_adapter_test.cpp)
 target_link_libraries(glm_adapter_test PRIVATE orientcheck::properties orientcheck_glm orientcheck_warnings
                                                GTest::gtest_main)
-gtest_discover_tests(glm_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(glm_adapter_test PROPERTIES LABELS conformance)
 
 add_library(orientcheck_glm_catalogues STATIC src/catalogue_glm_float.cpp src/catalogue_glm_double.cpp)
 target_link_libraries(orientcheck_glm_catalogues PUBLIC orientcheck_properties PRIVATE orientcheck_glm orientcheck_warnings)

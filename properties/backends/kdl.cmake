@@ -20,7 +20,7 @@ target_link_libraries(orientcheck_kdl INTERFACE ${ORIENTCHECK_KDL_LIBRARY})
 
 add_executable(kdl_adapter_test tests/kdl_adapter_test.cpp)
 target_link_libraries(kdl_adapter_test PRIVATE orientcheck::properties orientcheck_kdl orientcheck_warnings GTest::gtest_main)
-gtest_discover_tests(kdl_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(kdl_adapter_test PROPERTIES LABELS conformance)
 
 # KDL computes in double only (KDL::Rotation::data is double[9]).
 add_library(orientcheck_kdl_catalogues STATIC src/catalogue_kdl_double.cpp)

@@ -16,7 +16,7 @@ target_link_libraries(orientcheck_ogre INTERFACE OgreMain)
 add_executable(ogre_adapter_test tests/ogre_adapter_test.cpp)
 target_link_libraries(ogre_adapter_test PRIVATE orientcheck::properties orientcheck_ogre orientcheck_warnings
                                                 GTest::gtest_main)
-gtest_discover_tests(ogre_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(ogre_adapter_test PROPERTIES LABELS conformance)
 
 # Ogre::Real, Quaternion and Radian are float (OGRE_DOUBLE_PRECISION 0 in OgreBuildSettings.h).
 add_library(orientcheck_ogre_catalogues STATIC src/catalogue_ogre_float.cpp)

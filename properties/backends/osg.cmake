@@ -15,7 +15,7 @@ target_link_libraries(orientcheck_osg INTERFACE ${ORIENTCHECK_OSG_LIBRARY})
 add_executable(osg_adapter_test tests/osg_adapter_test.cpp)
 target_link_libraries(osg_adapter_test PRIVATE orientcheck::properties orientcheck_osg orientcheck_warnings
                                                GTest::gtest_main)
-gtest_discover_tests(osg_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(osg_adapter_test PROPERTIES LABELS conformance)
 
 # OSG's quaternions are double only (osg/Quat:35-39, OSG_USE_FLOAT_QUAT undefined in osg/Config).
 add_library(orientcheck_osg_catalogues STATIC src/catalogue_osg_double.cpp)

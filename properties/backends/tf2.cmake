@@ -26,7 +26,7 @@ target_compile_definitions(orientcheck_tf2 INTERFACE ORIENTCHECK_TF2_VERSION="${
 add_executable(tf2_adapter_test tests/tf2_adapter_test.cpp)
 target_link_libraries(tf2_adapter_test PRIVATE orientcheck::properties orientcheck_tf2 orientcheck_warnings
                                                GTest::gtest_main)
-gtest_discover_tests(tf2_adapter_test PROPERTIES LABELS conformance)
+orientcheck_gtest(tf2_adapter_test PROPERTIES LABELS conformance)
 
 add_library(orientcheck_tf2_catalogues STATIC src/catalogue_tf2_double.cpp)
 target_link_libraries(orientcheck_tf2_catalogues PUBLIC orientcheck_properties
