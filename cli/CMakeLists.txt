@@ -11,9 +11,27 @@ target_include_directories(orientcheck_gate PUBLIC $<BUILD_INTERFACE:${CMAKE_CUR
 target_link_libraries(orientcheck_gate PUBLIC orientcheck_accuracy_engine orientcheck_core_catalogues CLI11::CLI11
                                        PRIVATE fmt::fmt toml11::toml11 orientcheck_warnings)
 
-add_executable(orientcheck main.cpp conformance.cpp bad_input_survey.cpp accuracy.cpp report.cpp report_plots.cpp report_tables.cpp diff.cpp)
-target_link_libraries(orientcheck PRIVATE orientcheck_backends orientcheck_core_catalogues CLI11::CLI11 fmt::fmt
-                                          nlohmann_json::nlohmann_json orientcheck_accuracy_engine orientcheck_gate orientcheck_warnings)
+# The parts of the command that its tests link too, compiled once: each used to be compiled again
+# for every test that needs it (conformance.cpp twice, bad_input_survey.cpp three times, the
+# report's two files twice; ~50 s of CPU per build, counted from the sanitizer build's log).
+add_library(orientcheck_report_parts STATIC report_plots.cpp report_tables.cpp)
+target_include_directories(orientcheck_report_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orientcheck_report_parts PUBLIC orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
+                                               PRIVATE orientcheck_warnings)
+add_library(orientcheck_survey_parts STATIC bad_input_survey.cpp)
+target_include_directories(orientcheck_survey_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orientcheck_survey_parts PUBLIC orientcheck_properties fmt::fmt nlohmann_json::nlohmann_json
+                                               PRIVATE orientcheck_warnings)
+add_library(orientcheck_conformance_parts STATIC conformance.cpp)
+target_include_directories(orientcheck_conformance_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orientcheck_conformance_parts PUBLIC orientcheck_survey_parts orientcheck_backends orientcheck_core_catalogues
+                                                    orientcheck_repro CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                                                    PRIVATE orientcheck_warnings)
+
+add_executable(orientcheck main.cpp accuracy.cpp report.cpp diff.cpp)
+target_link_libraries(orientcheck PRIVATE orientcheck_conformance_parts orientcheck_report_parts orientcheck_backends
+                                          orientcheck_core_catalogues CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                                          orientcheck_accuracy_engine orientcheck_gate orientcheck_warnings)
 # The compiler flags of this build, for the accuracy JSON's provenance.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ORIENTCHECK_BUILD_TYPE_UPPER)
 target_compile_definitions(orientcheck PRIVATE
@@ -26,13 +44,11 @@ set_source_files_properties(main.cpp conformance.cpp bad_input_survey.cpp accura
                             PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # The report's plots and text from small inputs (plots rendered by gnuplot when present; label accuracy).
-add_executable(report_plots_test tests/report_plots_test.cpp report_plots.cpp)
-target_link_libraries(report_plots_test PRIVATE orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
-                                                GTest::gtest_main orientcheck_warnings)
+add_executable(report_plots_test tests/report_plots_test.cpp)
+target_link_libraries(report_plots_test PRIVATE orientcheck_report_parts GTest::gtest_main orientcheck_warnings)
 orientcheck_gtest(report_plots_test PROPERTIES LABELS accuracy)
-add_executable(report_tables_test tests/report_tables_test.cpp report_tables.cpp)
-target_link_libraries(report_tables_test PRIVATE orientcheck_accuracy_engine fmt::fmt nlohmann_json::nlohmann_json
-                                                 orientcheck_warnings GTest::gtest_main)
+add_executable(report_tables_test tests/report_tables_test.cpp)
+target_link_libraries(report_tables_test PRIVATE orientcheck_report_parts orientcheck_warnings GTest::gtest_main)
 set_source_files_properties(tests/report_plots_test.cpp tests/report_tables_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 orientcheck_gtest(report_tables_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
 
@@ -47,7 +63,10 @@ add_test(NAME gate_contract
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DUSER_GATE=$<TARGET_FILE:gate_user_test>
           -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gate-contract -P ${PROJECT_SOURCE_DIR}/cmake/CheckGate.cmake)
-set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300)
+# COST: CTest starts the costliest tests first, so that on 2 cores the longest ones do not form
+# the tail of the run (a clean clone has no timings of its own to schedule by). The values are
+# the seconds these tests took in CI's sanitizer build.
+set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300 COST 120)
 
 # The small conformance run of CTest label conformance: every backend and property at 20 cases,
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
@@ -63,7 +82,7 @@ endif()
 add_test(NAME conformance_small_run
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/conformance-run
           ${conformance_run_size} -P ${PROJECT_SOURCE_DIR}/cmake/CheckConformanceRun.cmake)
-set_tests_properties(conformance_small_run PROPERTIES LABELS conformance TIMEOUT 1200)
+set_tests_properties(conformance_small_run PROPERTIES LABELS conformance TIMEOUT 1200 COST 100)
 foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--no-such-flag" "--properties;nosuchlaw")
   string(REPLACE ";" "_" name "${bad}")
   string(REGEX REPLACE "[^A-Za-z0-9_]" "" name "${name}")
@@ -77,7 +96,7 @@ endforeach()
 add_test(NAME accuracy_deterministic_and_mergeable
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-run
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyDeterminism.cmake)
-set_tests_properties(accuracy_deterministic_and_mergeable PROPERTIES LABELS accuracy TIMEOUT 600)
+set_tests_properties(accuracy_deterministic_and_mergeable PROPERTIES LABELS accuracy TIMEOUT 600 COST 80)
 foreach(bad IN ITEMS "--methods;nosuch" "--precision;half" "--study;nosuch" "--shard;2/2" "--samples;0" "--bogus")
   string(REPLACE ";" "_" name "${bad}")
   string(REGEX REPLACE "[^A-Za-z0-9_]" "" name "${name}")
@@ -208,7 +227,7 @@ endif()
 add_test(NAME reliability_accuracy_small_run_of_every_method
   COMMAND $<TARGET_FILE:orientcheck> accuracy --precision float,float+fma,double --study approximation,rounding,search
           --samples ${certified_run_samples} --grid 32 --grid-t 16 --json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
-set_tests_properties(reliability_accuracy_small_run_of_every_method PROPERTIES LABELS reliability FIXTURES_SETUP certified_run TIMEOUT 900)
+set_tests_properties(reliability_accuracy_small_run_of_every_method PROPERTIES LABELS reliability FIXTURES_SETUP certified_run TIMEOUT 900 COST 60)
 add_test(NAME reliability_accuracy_maximum_outside_its_certificate
   COMMAND certified_maximum_test ${PROJECT_SOURCE_DIR}/reports/accuracy.json ${CMAKE_CURRENT_BINARY_DIR}/reliability-certified.json)
 set_tests_properties(reliability_accuracy_maximum_outside_its_certificate PROPERTIES LABELS reliability FIXTURES_REQUIRED certified_run)
@@ -250,20 +269,18 @@ if(ORIENTCHECK_SANITIZE)
 endif()
 
 # The bad-input survey: probes in child processes, graded against documented results.
-add_executable(bad_input_survey_test tests/bad_input_survey_test.cpp bad_input_survey.cpp)
+add_executable(bad_input_survey_test tests/bad_input_survey_test.cpp)
 target_include_directories(bad_input_survey_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bad_input_survey_test PRIVATE orientcheck_properties fmt::fmt nlohmann_json::nlohmann_json
-                                                    GTest::gtest_main orientcheck_warnings)
+target_link_libraries(bad_input_survey_test PRIVATE orientcheck_survey_parts GTest::gtest_main orientcheck_warnings)
 orientcheck_gtest(bad_input_survey_test PROPERTIES LABELS conformance ${planted_crash_env})
 
 # The conformance report's sections: a backend with one planted defect per category (documented
 # convention, a second defective Euler convention, a zero quaternion, a defect whose shrunk
 # counterexample understates it, an extreme-magnitude-only defect) lands where it belongs.
-add_executable(conformance_planted_test tests/conformance_planted_test.cpp conformance.cpp bad_input_survey.cpp)
+add_executable(conformance_planted_test tests/conformance_planted_test.cpp)
 target_include_directories(conformance_planted_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(conformance_planted_test PRIVATE orientcheck_backends orientcheck_core_catalogues orientcheck_repro CLI11::CLI11 fmt::fmt
-                                                        nlohmann_json::nlohmann_json GTest::gtest_main orientcheck_warnings)
+target_link_libraries(conformance_planted_test PRIVATE orientcheck_conformance_parts GTest::gtest_main orientcheck_warnings)
 set_source_files_properties(tests/conformance_planted_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # One process for the whole suite: its fixture runs the conformance command once.
 add_test(NAME conformance_planted_defects COMMAND conformance_planted_test)
-set_tests_properties(conformance_planted_defects PROPERTIES LABELS conformance TIMEOUT 600 ${planted_crash_env})
+set_tests_properties(conformance_planted_defects PROPERTIES LABELS conformance TIMEOUT 600 COST 50 ${planted_crash_env})

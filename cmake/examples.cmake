@@ -18,5 +18,5 @@ if(TARGET orientcheck_gate AND NOT ORIENTCHECK_SANITIZE)
             -P ${PROJECT_SOURCE_DIR}/cmake/CheckInstalledExample.cmake)
   # About 40 s on 2 idle cores: building the example's two gates is most of it (each instantiates
   # the whole catalogue in one translation unit, ~30 s in Release); each gate runs in ~1 s.
-  set_tests_properties(examples_installed_package PROPERTIES LABELS gate TIMEOUT 900)
+  set_tests_properties(examples_installed_package PROPERTIES LABELS gate TIMEOUT 900 COST 65)
 endif()

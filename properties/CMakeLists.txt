@@ -28,7 +28,7 @@ target_link_libraries(orientcheck_catalogue INTERFACE orientcheck_properties)
 
 add_executable(core_properties_test tests/core_properties_test.cpp)
 target_link_libraries(core_properties_test PRIVATE orientcheck_core_catalogues orientcheck_warnings GTest::gtest)
-orientcheck_gtest(core_properties_test PROPERTIES LABELS properties DISCOVERY_TIMEOUT 120 SANITIZED_SHARDS 4)
+orientcheck_gtest(core_properties_test PROPERTIES LABELS properties COST 35 DISCOVERY_TIMEOUT 120 SANITIZED_SHARDS 4)
 
 # The bad-input probes and orient's documented bad-input results.
 add_executable(bad_input_probes_test tests/bad_input_probes_test.cpp)
@@ -48,7 +48,7 @@ orientcheck_gtest(properties_generators_test PROPERTIES LABELS properties)
 # counterexample entry may be described by its C++ type. One TU instantiates the catalogue.
 add_executable(named_draws_test tests/named_draws_test.cpp)
 target_link_libraries(named_draws_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest_main)
-orientcheck_gtest(named_draws_test PROPERTIES LABELS properties)
+orientcheck_gtest(named_draws_test PROPERTIES LABELS properties COST 60)
 
 add_test(NAME properties_readme_is_current
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
