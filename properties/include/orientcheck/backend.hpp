@@ -46,6 +46,12 @@
 //                                               function(s) it calls ("Eigen::Quaternion::operator*").
 //                                               The conformance report names these beside every
 //                                               failure; every third-party backend has it.
+//   api_functions() -> std::vector<ApiFunction>
+//                                               every public function of the library that takes
+//                                               or returns a rotation (read from its installed
+//                                               headers), each either wrapped by a capability or
+//                                               listed with the reason it is not (below). The
+//                                               conformance report's coverage table counts them.
 //   declared_conventions() -> std::vector<DeclaredConvention>
 //                                               the conventions the library documents, each with
 //                                               the quoted line of its header or documentation
@@ -98,6 +104,20 @@ struct DeclaredConvention {
   std::string key;
   std::string statement;  // the convention in our words ("angle in [0, 2π)")
   std::string evidence;   // "Eigen/src/Geometry/AngleAxis.h:52: ... the angle is in [0, pi]"
+};
+
+/// One public rotation function of a library (a function that takes or returns a quaternion,
+/// rotation matrix, Euler or fixed angles, axis–angle, rotation vector, two-vector rotation,
+/// interpolation, look-at or transform decomposition), as its adapter inventories it from the
+/// installed headers. Either `wrapped_by` names what calls it — a capability of this header
+/// ("multiply", "to_matrix", ...), "interpolate[<method>]", "euler.to_quat[<orient convention
+/// name>]" or "euler.from_quat[<...>]" — or `reason` says why no law can check it (e.g. "degrees
+/// wrapper of X", "needs a scene graph", "a 4×4 affine overload of X, same code path").
+struct ApiFunction {
+  std::string function;    // "cv::Quat<T>::toRotMat3x3"
+  std::string header;      // "opencv4/opencv2/core/quaternion.hpp:512" (path under /usr/include)
+  std::string wrapped_by;  // capability, or empty
+  std::string reason;      // why not wrapped (empty when wrapped_by is set)
 };
 
 /// A class of bad input (lib/README.md, "Bad input"): what the bad-input probes
@@ -207,6 +227,7 @@ template <class B> concept HasEuler = requires(const B& b) { b.euler_conventions
 template <class B> concept HasInterpolators = requires(const B& b) { b.interpolators(); };
 template <class B> concept HasLibraryFunctions = requires { { B::library_functions() } -> std::convertible_to<std::map<std::string, std::string>>; };
 template <class B> concept HasDeclaredConventions = requires { { B::declared_conventions() } -> std::convertible_to<std::vector<DeclaredConvention>>; };
+template <class B> concept HasApiFunctions = requires { { B::api_functions() } -> std::convertible_to<std::vector<ApiFunction>>; };
 template <class B> concept HasDeclaredBadInput = requires { { B::declared_bad_input() } -> std::convertible_to<std::vector<DeclaredBadInput>>; };
 template <class B> concept ChecksBadInput = requires { requires B::checks_bad_input; };
 // clang-format on
