@@ -33,14 +33,8 @@ set(ORIENTCHECK_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/orientcheck")
 # ---- headers ---------------------------------------------------------------------------------
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/lib/include/orient" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 if(TARGET orientcheck_properties)
-  # The catalogue headers, without the declarations of the backends' catalogues (not installed)
-  # and of the list of them (backend_list.hpp).
+  # The catalogue headers, without the list of our own backends (backend_list.hpp: not installed).
   set(excluded PATTERN "backend_list.hpp" EXCLUDE)
-  file(GLOB backend_scripts "${PROJECT_SOURCE_DIR}/properties/backends/*.cmake")
-  foreach(script IN LISTS backend_scripts)
-    get_filename_component(stem "${script}" NAME_WE)
-    list(APPEND excluded PATTERN "${stem}_catalogues.hpp" EXCLUDE)
-  endforeach()
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/properties/include/orientcheck" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
           ${excluded})
 endif()

@@ -1,12 +1,14 @@
 # The property catalogue (RapidCheck + GoogleTest). CTest label: properties.
 find_package(rapidcheck CONFIG REQUIRED)
 
-# The generators, compiled once per scalar type (src/generators_*.cpp); the catalogue headers
-# only declare them.
+# The generators and the laws, each compiled once per scalar type (src/generators_*.cpp,
+# src/catalogue_<type>.cpp): every backend, orient's core and a user's adapter included, runs the
+# same four instantiations of the catalogue through its table of functions (erased_backend.hpp).
 add_library(orientcheck_properties STATIC
-  src/generators_float.cpp src/generators_double.cpp src/generators_long_double.cpp src/generators_mpfr100.cpp)
+  src/generators_float.cpp src/generators_double.cpp src/generators_long_double.cpp src/generators_mpfr100.cpp
+  src/catalogue_float.cpp src/catalogue_double.cpp src/catalogue_long_double.cpp src/catalogue_mpfr100.cpp)
 
-# The catalogue for orient's core, one file per scalar type.
+# orient's core as a backend, one file per scalar type (cheap: the laws are in orientcheck_properties).
 add_library(orientcheck_core_catalogues STATIC
   src/catalogue_orient_float.cpp src/catalogue_orient_double.cpp src/catalogue_orient_long_double.cpp
   src/catalogue_orient_mpfr100.cpp)
@@ -19,8 +21,8 @@ target_include_directories(orientcheck_properties PUBLIC
 target_link_libraries(orientcheck_properties PUBLIC orient::core orientcheck_multiprecision rapidcheck)
 target_link_libraries(orientcheck_properties PRIVATE orientcheck_warnings)
 
-# orientcheck::catalogue: what a user's adapter needs to instantiate the whole catalogue with
-# make_backend_catalogue<B>() (instantiate_backend.hpp): the headers and the generators. Exported
+# orientcheck::catalogue: what a user's adapter needs to run the whole catalogue with
+# make_backend_catalogue<B>() (instantiate_backend.hpp): the headers, the generators and the laws. Exported
 # by the installed package (cmake/install.cmake).
 add_library(orientcheck_catalogue INTERFACE)
 add_library(orientcheck::catalogue ALIAS orientcheck_catalogue)
@@ -40,6 +42,11 @@ orientcheck_gtest(bad_input_probes_test PROPERTIES LABELS properties)
 add_executable(orientcheck-properties tools/list_properties.cpp)
 target_link_libraries(orientcheck-properties PRIVATE orientcheck_core_catalogues orientcheck_warnings)
 
+# The type-erased backend: tables, capability detection, n/a registration.
+add_executable(erased_backend_test tests/erased_backend_test.cpp)
+target_link_libraries(erased_backend_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest_main)
+orientcheck_gtest(erased_backend_test PROPERTIES LABELS properties)
+
 add_executable(properties_generators_test tests/generators_test.cpp)
 target_link_libraries(properties_generators_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest GTest::gtest_main)
 orientcheck_gtest(properties_generators_test PROPERTIES LABELS properties)
@@ -55,55 +62,70 @@ add_test(NAME properties_readme_is_current
           -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeTable.cmake)
 set_tests_properties(properties_readme_is_current PROPERTIES LABELS properties)
 
-# Third-party library backends: each properties/backends/<lib>.cmake adds its adapter's unit
-# tests and catalogue instantiations (CTest label: conformance).
+# Third-party library backends: each properties/backends/<lib>.cmake registers its library with
+# orientcheck_add_backend (cmake/AddBackend.cmake): the adapter's unit tests (CTest label
+# conformance) and its registration. A library that is not installed is skipped visibly.
 option(ORIENTCHECK_BUILD_CONFORMANCE "Build the third-party library backends (properties/backends/)" ON)
 if(ORIENTCHECK_BUILD_CONFORMANCE)
+  include(${PROJECT_SOURCE_DIR}/cmake/AddBackend.cmake)
   # ORIENTCHECK_BACKENDS: the backends to build (a ;-list of file stems such as "eigen;glm"), or
   # "all" (the default) for every properties/backends/*.cmake.
   set(ORIENTCHECK_BACKENDS "all" CACHE STRING "Third-party backends to build: all, or a ;-list such as eigen;glm")
   file(GLOB ORIENTCHECK_BACKEND_SCRIPTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cmake")
-  set(ORIENTCHECK_ENABLED_BACKENDS "")
+  set(ORIENTCHECK_SELECTED_BACKENDS "")
   foreach(script IN LISTS ORIENTCHECK_BACKEND_SCRIPTS)
     get_filename_component(stem "${script}" NAME_WE)
     if(ORIENTCHECK_BACKENDS STREQUAL "all" OR stem IN_LIST ORIENTCHECK_BACKENDS)
       include("${script}")
-      list(APPEND ORIENTCHECK_ENABLED_BACKENDS "${stem}")
+      list(APPEND ORIENTCHECK_SELECTED_BACKENDS "${stem}")
     endif()
   endforeach()
-  # orientcheck_backends: every enabled backend's catalogues, listed by third_party_catalogues()
-  # (backend_list.hpp) in a file generated here from the src/catalogue_<stem>_<type>.cpp names.
-  set(list_includes "")
-  set(list_entries "")
-  foreach(stem IN LISTS ORIENTCHECK_ENABLED_BACKENDS)
-    string(APPEND list_includes "#include \"orientcheck/${stem}_catalogues.hpp\"\n")
-    file(GLOB stem_sources RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/src" CONFIGURE_DEPENDS
-         "${CMAKE_CURRENT_SOURCE_DIR}/src/catalogue_${stem}_*.cpp")
-    list(SORT stem_sources)
-    foreach(src IN LISTS stem_sources)
-      string(REGEX REPLACE "^catalogue_${stem}_(.*)\\.cpp$" "\\1" type "${src}")
-      string(APPEND list_entries "      ${stem}_catalogue_${type}(),\n")
-    endforeach()
+  foreach(wanted IN LISTS ORIENTCHECK_BACKENDS)
+    if(NOT wanted STREQUAL "all" AND NOT wanted IN_LIST ORIENTCHECK_SELECTED_BACKENDS)
+      message(FATAL_ERROR "ORIENTCHECK_BACKENDS: no backend '${wanted}' (properties/backends/${wanted}.cmake)")
+    endif()
+  endforeach()
+  # orientcheck_backends: every registered backend's catalogues, listed by third_party_catalogues()
+  # (backend_list.hpp), and the skipped ones by skipped_backends(), in a file generated here.
+  get_property(ORIENTCHECK_REGISTERED_BACKENDS GLOBAL PROPERTY ORIENTCHECK_REGISTERED_BACKENDS)
+  get_property(backend_functions GLOBAL PROPERTY ORIENTCHECK_BACKEND_FUNCTIONS)
+  get_property(skipped GLOBAL PROPERTY ORIENTCHECK_SKIPPED_BACKENDS)
+  set(list_declarations "")
+  set(list_calls "")
+  foreach(fn IN LISTS backend_functions)
+    string(APPEND list_declarations "std::vector<BackendCatalogue> ${fn}();\n")
+    string(APPEND list_calls "  for (BackendCatalogue& c : generated::${fn}()) out.push_back(std::move(c));\n")
+  endforeach()
+  set(skipped_entries "")
+  foreach(entry IN LISTS skipped)
+    string(REGEX REPLACE "^([^=]*)=(.*)$" "\\1" skipped_name "${entry}")
+    string(REGEX REPLACE "^([^=]*)=(.*)$" "\\2" skipped_why "${entry}")
+    string(REPLACE "\"" "'" skipped_why "${skipped_why}")
+    string(APPEND skipped_entries "      {\"${skipped_name}\", \"${skipped_why}\"},\n")
   endforeach()
   file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/backend_list.cpp" CONTENT
-"// Generated by properties/CMakeLists.txt from the enabled backends (ORIENTCHECK_BACKENDS).
+"// Generated by properties/CMakeLists.txt from the backends orientcheck_add_backend registered.
 #include \"orientcheck/backend_list.hpp\"
-${list_includes}
-std::vector<orientcheck::BackendCatalogue> orientcheck::third_party_catalogues() {
-  return {
-${list_entries}  };
+
+namespace orientcheck {
+namespace generated {
+${list_declarations}}  // namespace generated
+
+std::vector<BackendCatalogue> third_party_catalogues() {
+  std::vector<BackendCatalogue> out;
+${list_calls}  return out;
 }
+
+std::vector<std::pair<std::string, std::string>> skipped_backends() {
+  return {
+${skipped_entries}  };
+}
+}  // namespace orientcheck
 " @ONLY)
   add_library(orientcheck_backends STATIC "${CMAKE_CURRENT_BINARY_DIR}/generated/backend_list.cpp")
   target_link_libraries(orientcheck_backends PUBLIC orientcheck_properties PRIVATE orientcheck_warnings)
-  foreach(stem IN LISTS ORIENTCHECK_ENABLED_BACKENDS)
-    target_link_libraries(orientcheck_backends PUBLIC orientcheck_${stem}_catalogues)
-  endforeach()
-
-  foreach(wanted IN LISTS ORIENTCHECK_BACKENDS)
-    if(NOT wanted STREQUAL "all" AND NOT wanted IN_LIST ORIENTCHECK_ENABLED_BACKENDS)
-      message(FATAL_ERROR "ORIENTCHECK_BACKENDS: no backend '${wanted}' (properties/backends/${wanted}.cmake)")
-    endif()
+  foreach(name IN LISTS ORIENTCHECK_REGISTERED_BACKENDS)
+    target_link_libraries(orientcheck_backends PUBLIC orientcheck_${name}_catalogues)
   endforeach()
 endif()
 

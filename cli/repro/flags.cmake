@@ -3,12 +3,9 @@
 # (properties/backends/<lib>.cmake), written into a generated header, repro_flags.hpp, with the
 # build's C++ flags. Included from cli/CMakeLists.txt; sets ORIENTCHECK_REPRO_FLAGS_DIR.
 #
-# The backends' find_path / find_library results are cache variables, visible here. Their
-# imported targets (Eigen3::Eigen, glm::glm, OgreMain, assimp::assimp) are not (imported targets
-# are local to the directory that found them), so those packages are looked up again, QUIET: the
-# cached <Package>_DIR makes it the same package. A backend that is not enabled (no
-# orientcheck_<stem>_catalogues target) gets no entry, and its repros report that they have no
-# compile flags.
+# orientcheck_add_backend records, per backend, its INTERFACE target's include directories (a
+# generator expression: that target is global) and the files it links. A backend that is not
+# enabled gets no entry, and its repros report that they have no compile flags.
 
 set(_repro_entries "")
 # _repro_entry(<backend stem> <include dirs (;-list or genex)> <link items (;-list or genex)>)
@@ -16,53 +13,17 @@ function(_repro_entry stem includes links)
   set(_repro_entries "${_repro_entries}    {\"${stem}\", \"${includes}\", \"${links}\"},\n" PARENT_SCOPE)
 endfunction()
 
-if(TARGET orientcheck_eigen_catalogues OR TARGET orientcheck_kdl_catalogues)
-  find_package(Eigen3 3.3 CONFIG QUIET)
-endif()
-if(TARGET orientcheck_eigen_catalogues AND TARGET Eigen3::Eigen)
-  _repro_entry(eigen "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>" "")
-endif()
-if(TARGET orientcheck_glm_catalogues)
-  find_package(glm CONFIG QUIET)
-  if(TARGET glm::glm)
-    _repro_entry(glm "$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>" "")
-  endif()
-endif()
-if(TARGET orientcheck_bullet_catalogues)
-  # Float repros use the inline headers only; double ones ("bullet/double": an entry for one
-  # precision overrides the library's) link libLinearMath-float64 (polarDecompose is out of line) and
-  # define BT_USE_DOUBLE_PRECISION in their source.
-  _repro_entry(bullet "${ORIENTCHECK_BULLET_INCLUDE_DIR}" "")
-  _repro_entry(bullet/double "${ORIENTCHECK_BULLET_INCLUDE_DIR}" "${ORIENTCHECK_BULLET_LINEARMATH_FLOAT64}")
-endif()
-if(TARGET orientcheck_cglm_catalogues)
-  _repro_entry(cglm "${ORIENTCHECK_CGLM_INCLUDE_DIR}" "")
-endif()
-if(TARGET orientcheck_tf2_catalogues)
-  _repro_entry(tf2 "${ORIENTCHECK_TF2_INCLUDE_DIR};${ORIENTCHECK_ROS_MACROS_INCLUDE_DIR}" "")
-endif()
-if(TARGET orientcheck_osg_catalogues)
-  _repro_entry(osg "${ORIENTCHECK_OSG_INCLUDE_DIR}" "${ORIENTCHECK_OSG_LIBRARY}")
-endif()
-if(TARGET orientcheck_ogre_catalogues)
-  find_package(OGRE 1.12 CONFIG QUIET)
-  if(TARGET OgreMain)
-    _repro_entry(ogre "$<TARGET_PROPERTY:OgreMain,INTERFACE_INCLUDE_DIRECTORIES>" "$<TARGET_FILE:OgreMain>")
-  endif()
-endif()
-if(TARGET orientcheck_assimp_catalogues)
-  find_package(assimp 5.2 CONFIG QUIET)
-  if(TARGET assimp::assimp)
-    _repro_entry(assimp "$<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>" "$<TARGET_FILE:assimp::assimp>")
-  endif()
-endif()
-if(TARGET orientcheck_kdl_catalogues AND TARGET Eigen3::Eigen)
-  _repro_entry(kdl "${ORIENTCHECK_KDL_INCLUDE_DIR};$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
-               "${ORIENTCHECK_KDL_LIBRARY}")
-endif()
-if(TARGET orientcheck_boost_quaternion_catalogues)
-  _repro_entry(boost_quaternion "$<TARGET_PROPERTY:Boost::headers,INTERFACE_INCLUDE_DIRECTORIES>" "")
-endif()
+# Every backend orientcheck_add_backend registered (cmake/AddBackend.cmake): its library's include
+# directories and link items. Bullet's float entry ("bullet") uses the inline headers only; its
+# double one ("bullet/double": an entry for one precision overrides the library's) links
+# libLinearMath-float64, and double repros define BT_USE_DOUBLE_PRECISION in their source.
+get_property(_repro_keys GLOBAL PROPERTY ORIENTCHECK_REPRO_KEYS)
+foreach(_repro_key IN LISTS _repro_keys)
+  string(MAKE_C_IDENTIFIER "${_repro_key}" _repro_id)
+  get_property(_repro_includes GLOBAL PROPERTY ORIENTCHECK_REPRO_${_repro_id}_INCLUDES)
+  get_property(_repro_links GLOBAL PROPERTY ORIENTCHECK_REPRO_${_repro_id}_LINKS)
+  _repro_entry(${_repro_key} "${_repro_includes}" "${_repro_links}")
+endforeach()
 
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _repro_build_type)
 set(_repro_implicit "${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}")

@@ -23,7 +23,7 @@
 #include <orient/transform.hpp>
 #include <orient/two_vectors.hpp>
 
-#include "orientcheck/catalogue.hpp"
+#include "orientcheck/erased_catalogue.hpp"
 #include "orientcheck/registry.hpp"
 
 namespace {
@@ -282,7 +282,7 @@ rc::detail::TestParams small_params(std::uint64_t seed, bool shrink) {
 
 // The shrunk counterexamples, as a failure prints them.
 TEST(NamedDraws, EveryShrunkCounterexampleEntryOfABrokenBackendIsNamed) {
-  const orientcheck::Registry reg = orientcheck::catalogue<Broken>();
+  const orientcheck::Registry reg = orientcheck::erased_catalogue(orientcheck::erase_backend<Broken>());
   // Fixed seed: the counts below are then reproducible.
   Sweep s = sweep(reg, small_params(20250101, true), "shrunk",
                   {"axis_angle.composition_same_axis", "transform.compose_then_apply",
@@ -309,7 +309,7 @@ TEST(NamedDraws, EveryShrunkCounterexampleEntryOfABrokenBackendIsNamed) {
 // the shrunk counterexamples show only some of the names; the first failing case of unshrunk runs
 // at several seeds shows the draws of the other branches too.
 TEST(NamedDraws, EveryUnshrunkCounterexampleEntryOfABrokenBackendIsNamed) {
-  const orientcheck::Registry reg = orientcheck::catalogue<Broken>();
+  const orientcheck::Registry reg = orientcheck::erased_catalogue(orientcheck::erase_backend<Broken>());
   std::set<std::string> names;
   for (std::uint64_t seed = 1; seed <= 16; ++seed) {
     const Sweep s = sweep(reg, small_params(seed, false), "unshrunk, seed " + std::to_string(seed));

@@ -11,7 +11,7 @@
 #include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
 
-#include "orientcheck/catalogue.hpp"
+#include "orientcheck/erased_catalogue.hpp"
 #include "orientcheck/registry.hpp"
 #include "orientcheck/traced.hpp"
 
@@ -156,7 +156,7 @@ TEST(Traced, NlerpClaimingSlerpLosesAccuracyAgainstExactSlerp) {
 // The whole path the conformance command takes: a law fails, its shrunk case is replayed with
 // tracing on, and the evidence names the planted defect.
 TEST(Traced, ReplayOfAFailedLawAttributesThePlantedDefect) {
-  const orientcheck::Registry reg = orientcheck::catalogue<Traced<Toy>>();
+  const orientcheck::Registry reg = orientcheck::erased_catalogue(orientcheck::erase_backend<Traced<Toy>>());
   const orientcheck::Property* law = nullptr;
   for (const auto& p : reg.properties())
     if (p.id == "inverse.non_unit_right") law = &p;

@@ -14,7 +14,7 @@
 // The members may be static (a plain adapter) or not (Traced<B>, which records into its Trace):
 // the catalogue calls them on an object, bk.multiply(a, b).
 //
-// Optional (capabilities). A backend that does not define a member lacks that capability, and
+// Optional (capabilities, declared once in capabilities.hpp). A backend that does not define a member lacks that capability, and
 // every property that needs it is reported n/a for the backend, never silently skipped:
 //   multiply(Quat a, Quat b) -> Quat             Hamilton product a·b (b applied first)
 //   conjugate(Quat) -> Quat
@@ -73,6 +73,7 @@
 #include <orient/quat.hpp>
 #include <orient/transform.hpp>
 
+#include "capabilities.hpp"
 #include "scalars.hpp"
 
 namespace orientcheck {
@@ -199,32 +200,8 @@ struct Interpolator {
       exact;
 };
 
-// ---- capability detection ------------------------------------------------------------------
+// ---- detection of the backend's declarations (its capabilities: capabilities.hpp) ----
 // clang-format off
-template <class B> concept HasMultiply = requires(const B& b, Quat<typename B::scalar> q) { b.multiply(q, q); };
-template <class B> concept HasConjugate = requires(const B& b, Quat<typename B::scalar> q) { b.conjugate(q); };
-template <class B> concept HasInverse = requires(const B& b, Quat<typename B::scalar> q) { b.inverse(q); };
-template <class B> concept HasNormalize = requires(const B& b, Quat<typename B::scalar> q) { b.normalize(q); };
-template <class B> concept HasRotate = requires(const B& b, Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { b.rotate(q, v); };
-template <class B> concept HasRotateSandwich = requires(const B& b, Quat<typename B::scalar> q, Vec3<typename B::scalar> v) { b.rotate_sandwich(q, v); };
-template <class B> concept HasToMatrix = requires(const B& b, Quat<typename B::scalar> q) { b.to_matrix(q); };
-template <class B> concept HasFromMatrix = requires(const B& b, Mat3<typename B::scalar> m) { b.from_matrix(m); };
-template <class B> concept HasMatrixMultiply = requires(const B& b, Mat3<typename B::scalar> m) { b.matrix_multiply(m, m); };
-template <class B> concept HasMatrixApply = requires(const B& b, Mat3<typename B::scalar> m, Vec3<typename B::scalar> v) { b.matrix_apply(m, v); };
-template <class B> concept HasFromAxisAngle = requires(const B& b, Vec3<typename B::scalar> v, typename B::scalar a) { b.from_axis_angle(v, a); };
-template <class B> concept HasToAxisAngle = requires(const B& b, Quat<typename B::scalar> q) { b.to_axis_angle(q); };
-template <class B> concept HasFromRotationVector = requires(const B& b, Vec3<typename B::scalar> v) { b.from_rotation_vector(v); };
-template <class B> concept HasToRotationVector = requires(const B& b, Quat<typename B::scalar> q) { b.to_rotation_vector(q); };
-template <class B> concept HasRotationBetween = requires(const B& b, Vec3<typename B::scalar> v) { b.rotation_between(v, v); };
-template <class B> concept HasNearestRotation = requires(const B& b, Mat3<typename B::scalar> m) { b.nearest_rotation(m); };
-template <class B> concept HasOrthonormalize = requires(const B& b, Mat3<typename B::scalar> m) { b.orthonormalize(m); };
-template <class B> concept HasTransforms = requires(const B& b, Transform<typename B::scalar> a, Vec3<typename B::scalar> p) {
-  b.transform_apply(a, p); b.transform_compose(a, a); b.transform_inverse(a); };
-template <class B> concept HasMatrixInterpolation = requires(const B& b, Mat3<typename B::scalar> m, typename B::scalar t) { b.interpolate_matrices(m, m, t); };
-template <class B> concept HasMatrixLerp = requires(const B& b, Mat3<typename B::scalar> m, typename B::scalar t) { b.lerp_matrices(m, m, t); };
-template <class B> concept HasKeyframeAlignment = requires(const B& b, std::vector<Quat<typename B::scalar>>& v) { b.align_keyframe_signs(v); };
-template <class B> concept HasEuler = requires(const B& b) { b.euler_conventions(); };
-template <class B> concept HasInterpolators = requires(const B& b) { b.interpolators(); };
 template <class B> concept HasLibraryFunctions = requires { { B::library_functions() } -> std::convertible_to<std::map<std::string, std::string>>; };
 template <class B> concept HasDeclaredConventions = requires { { B::declared_conventions() } -> std::convertible_to<std::vector<DeclaredConvention>>; };
 template <class B> concept HasApiFunctions = requires { { B::api_functions() } -> std::convertible_to<std::vector<ApiFunction>>; };

@@ -2,10 +2,10 @@
 // conformance command sees it: the library's name and version, the library functions behind
 // each capability, and the whole catalogue instantiated for it.
 //
-// Each library's src/catalogue_<lib>.cpp defines `std::vector<BackendCatalogue> <lib>_catalogues()`
-// (declared in <lib>_catalogues.hpp) with one make_backend_catalogue<Backend<T>>() per scalar type
-// the library has. Instantiating the catalogue is the expensive part of the build (minutes per
-// backend and type), which is why it happens once, in that file.
+// Each backend is registered by orientcheck_add_backend (cmake/AddBackend.cmake), which generates
+// the file calling make_backend_catalogue<Backend<T>>() (instantiate_backend.hpp) once per scalar
+// type the library has. The laws themselves are compiled once per scalar type, for every
+// backend (erased_catalogue.hpp).
 #pragma once
 
 #include <functional>
@@ -25,7 +25,10 @@ struct BackendCatalogue {
   std::string version;    // B::version(): the library's own version macros
   std::string precision;  // "float", "double", "long double"
   std::map<std::string, std::string> library_functions;  // capability → library function(s)
+  std::vector<std::string> capabilities;  // the capabilities it has (capabilities.hpp names)
   std::function<Registry()> make;  // the whole catalogue for this backend
+  bool has_api_functions = false;       // the adapter inventories its library (B::api_functions())
+  std::vector<ApiFunction> api_functions;
   std::vector<DeclaredConvention> declared_conventions;  // B::declared_conventions(), if any
   std::vector<DeclaredBadInput> declared_bad_input;      // B::declared_bad_input(), if any
   /// The bad-input survey (bad_input_probes.hpp): how many probes the backend has, and probe

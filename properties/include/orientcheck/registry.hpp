@@ -8,6 +8,7 @@
 #include <rapidcheck.h>
 
 #include <cstdlib>
+#include <any>
 #include <functional>
 #include <map>
 #include <optional>
@@ -60,8 +61,14 @@ class Registry {
   }
   const std::vector<Property>& properties() const { return properties_; }
 
+  /// The backend the laws are being registered for (a std::shared_ptr<const BackendTable<T>>,
+  /// erased_backend.hpp): the catalogue's registration reads its capabilities from here.
+  void set_backend(std::any backend) { backend_ = std::move(backend); }
+  const std::any& backend() const { return backend_; }
+
  private:
   std::vector<Property> properties_;
+  std::any backend_;
 };
 
 enum class Status { pass, fail, not_applicable, gave_up, error };

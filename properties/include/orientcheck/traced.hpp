@@ -994,4 +994,15 @@ struct Traced {
 };
 #pragma GCC diagnostic pop
 
+/// Whether Traced<B> has every capability B has (capabilities.hpp): a capability added to the
+/// list without its traced member would otherwise be silently absent from every conformance run.
+template <class B>
+constexpr bool traces_every_capability() {
+  bool ok = true;
+#define ORIENTCHECK_TRACED_HAS(name, Concept, ...) ok = ok && (!Has##Concept<B> || Has##Concept<Traced<B>>);
+  ORIENTCHECK_CAPABILITIES(ORIENTCHECK_TRACED_HAS)
+#undef ORIENTCHECK_TRACED_HAS
+  return ok;
+}
+
 }  // namespace orientcheck

@@ -162,8 +162,8 @@ T draw_rotation_vector_length(const std::string& name) {
 template <class B>
 void add_axis_angle_laws(Registry& r) {
   // ---- the definition ------------------------------------------------------------------------
-  law<HasFromAxisAngle<B>, B>(
-      r, "axis_angle.from_axis_angle_definition",
+  law<B>(
+      r, {Capability::from_axis_angle}, "axis_angle.from_axis_angle_definition",
       "from_axis_angle(a, t) = (cos t/2, sin t/2 a) as a rotation, for unit axes (generic, exact and nearly "
       "coordinate axes) and angles of every size and sign (tiny, near +-pi, multiples of pi/2, beyond 2 pi): "
       "the half angle, the sign of the angle (right-hand rule) and the order (w, x, y, z) are orient's",
@@ -182,8 +182,8 @@ void add_axis_angle_laws(Registry& r) {
       });
 
   // ---- round trips ---------------------------------------------------------------------------
-  law<HasFromAxisAngle<B> && HasToAxisAngle<B>, B>(
-      r, "axis_angle.quat_roundtrip",
+  law<B>(
+      r, {Capability::from_axis_angle, Capability::to_axis_angle}, "axis_angle.quat_roundtrip",
       "from_axis_angle(to_axis_angle(q)) = q as rotations, for every class of rotation: uniform, near "
       "identity down to subnormal angles, near pi and exactly pi, about exact axes, and negated (w < 0)",
       "16 eps (radians): to_axis_angle's angle (4 eps relative: up to 4 pi eps ~ 12 eps of rotation near pi, "
@@ -199,8 +199,8 @@ void add_axis_angle_laws(Registry& r) {
                     "to_axis_angle gave axis " + exact(aa.axis) + ", angle " + exact(aa.angle));
       });
 
-  law<HasToAxisAngle<B>, B>(
-      r, "axis_angle.angle_in_range_and_sign_blind",
+  law<B>(
+      r, {Capability::to_axis_angle}, "axis_angle.angle_in_range_and_sign_blind",
       "to_axis_angle(q) and to_axis_angle(-q) describe q the same way: the angle lies in [0, pi] and is the "
       "same for q and -q, the axis is unit and the same for q and -q (up to sign only for a half turn, "
       "|w| <= 2 eps, where (a, pi) and (-a, pi) are the same rotation)",
@@ -227,8 +227,8 @@ void add_axis_angle_laws(Registry& r) {
           RC_FAIL(where + ": axes differ: " + same.why);
       });
 
-  law<HasFromAxisAngle<B> && HasToAxisAngle<B>, B>(
-      r, "axis_angle.axis_angle_roundtrip",
+  law<B>(
+      r, {Capability::from_axis_angle, Capability::to_axis_angle}, "axis_angle.axis_angle_roundtrip",
       "to_axis_angle(from_axis_angle(a, t)) = (a, t) for unit axes a and angles t in (0, pi): generic, tiny "
       "down to subnormal, and pi - tiny up to the largest T below pi",
       "angle 8 eps relative (plus 8 s_min where t/2 or the products are subnormal: t/2, the three products, "
@@ -255,8 +255,8 @@ void add_axis_angle_laws(Registry& r) {
         if (!(orient::norm(back.axis - a) <= tol_axis)) RC_FAIL(where + ": axis beyond " + exact(tol_axis));
       });
 
-  law<HasFromAxisAngle<B> && HasToAxisAngle<B>, B>(
-      r, "axis_angle.small_angle_relative_accuracy",
+  law<B>(
+      r, {Capability::from_axis_angle, Capability::to_axis_angle}, "axis_angle.small_angle_relative_accuracy",
       "for tiny angles t (log-uniform from 0.5 down to the smallest subnormal), to_axis_angle recovers t "
       "from from_axis_angle(a, t) and from its negation with RELATIVE error: |t' - t| <= 8 eps t. This is "
       "what 2 acos(w) fails (w = cos(t/2) rounds to 1 for t < sqrt(eps): the angle comes back 0, or with "
@@ -281,8 +281,8 @@ void add_axis_angle_laws(Registry& r) {
                   " came back as " + exact(t_minus) + ", tolerance " + exact(tol));
       });
 
-  law<HasFromAxisAngle<B> && HasToAxisAngle<B>, B>(
-      r, "axis_angle.near_pi_axis",
+  law<B>(
+      r, {Capability::from_axis_angle, Capability::to_axis_angle}, "axis_angle.near_pi_axis",
       "for t = pi - d (d log-uniform from 0.5 down to the smallest subnormal, and d = 0: t the nearest T to "
       "pi), to_axis_angle(from_axis_angle(a, t)) recovers the axis accurately, where the trace/antisymmetric-"
       "part method divides by sin t -> 0; past the true pi (float's nearest T to pi is above it) the "
@@ -321,8 +321,8 @@ void add_axis_angle_laws(Registry& r) {
       });
 
   // ---- rotation vectors ----------------------------------------------------------------------
-  law<HasFromRotationVector<B>, B>(
-      r, "axis_angle.rotation_vector_definition",
+  law<B>(
+      r, {Capability::from_rotation_vector}, "axis_angle.rotation_vector_definition",
       "from_rotation_vector(r) is the rotation by |r| about r/|r| (the reference built with orient's "
       "quat_from_axis_angle in MPFR from the exact r, rounded once), for lengths from subnormal to 3 pi; the zero vector is the identity",
       "(4 + 2 |r|) eps (radians): the backend rounds |r| (the norm, 2 eps relative: an absolute error of "
@@ -345,8 +345,8 @@ void add_axis_angle_laws(Registry& r) {
                     "from_rotation_vector(" + exact(rv) + ")");
       });
 
-  law<HasFromRotationVector<B> && HasToRotationVector<B>, B>(
-      r, "axis_angle.rotation_vector_roundtrip",
+  law<B>(
+      r, {Capability::from_rotation_vector, Capability::to_rotation_vector}, "axis_angle.rotation_vector_roundtrip",
       "to_rotation_vector(from_rotation_vector(r)) = r for |r| <= pi - 32 eps (lengths from subnormal to "
       "pi, and 0), and for every r (also |r| up to 3 pi, which maps to the canonical vector) the result has "
       "length <= pi (to 4 eps relative: the rounding of the angle and of the norm that measures it) and is "
@@ -376,8 +376,8 @@ void add_axis_angle_laws(Registry& r) {
         }
       });
 
-  law<HasToRotationVector<B> && HasToAxisAngle<B>, B>(
-      r, "axis_angle.rotation_vector_is_angle_times_axis",
+  law<B>(
+      r, {Capability::to_rotation_vector, Capability::to_axis_angle}, "axis_angle.rotation_vector_is_angle_times_axis",
       "to_rotation_vector(q) = t a with (a, t) = to_axis_angle(q), for every class of rotation (the two "
       "canonical forms agree; for a half turn within rounding, |w| <= 2 eps, up to the sign of the axis)",
       "4 eps relative (floor 4 s_min): the product t a rounds once per component; the rest is the same "
@@ -398,8 +398,8 @@ void add_axis_angle_laws(Registry& r) {
       });
 
   // ---- matrices and composition ----------------------------------------------------------------
-  law<HasFromAxisAngle<B> && HasToMatrix<B>, B>(
-      r, "axis_angle.matrix_path",
+  law<B>(
+      r, {Capability::from_axis_angle, Capability::to_matrix}, "axis_angle.matrix_path",
       "to_matrix(from_axis_angle(a, t)) rotates every vector p by t about a: it equals Rodrigues' matrix "
       "(orient::matrix_from_axis_angle) entry-wise, and applied to p it gives p cos t + (a x p) sin t + "
       "a (a.p)(1 - cos t), computed in T with 1 - cos t = 2 sin^2(t/2)",
@@ -422,8 +422,8 @@ void add_axis_angle_laws(Registry& r) {
                     where + ", p = " + exact(pv));
       });
 
-  law<HasFromAxisAngle<B> && HasMultiply<B>, B>(
-      r, "axis_angle.composition_same_axis",
+  law<B>(
+      r, {Capability::from_axis_angle, Capability::multiply}, "axis_angle.composition_same_axis",
       "from_axis_angle(a, t1) * from_axis_angle(a, t2) = from_axis_angle(a, t1 + t2) as rotations: rotations "
       "about one axis commute and add their angles",
       "24 eps (radians): three conversions (4 eps each), one product of unit quaternions (4 eps per "

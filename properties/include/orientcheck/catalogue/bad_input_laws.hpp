@@ -60,27 +60,16 @@ bool all_nan_or_inf_somewhere(const Quat<T>& q) {
 
 }  // namespace bad_detail
 
-template <class B>
-struct untraced_of {
-  using type = B;
-};
-template <class B>
-  requires requires { typename B::untraced; }
-struct untraced_of<B> {
-  using type = typename B::untraced;
-};
-
 /// One law per DeclaredBadInput of B: the documented outcome for every variant of the input
 /// class, at finite rests drawn from the generators.
 template <class B>
 void add_documented_bad_input_laws(Registry& r) {
-  if constexpr (HasDeclaredBadInput<B>) {
-    using U = typename untraced_of<B>::type;
+  const auto table = table_ptr<B>(r);
+  if (table->has_declared_bad_input) {
     using T = typename B::scalar;
-    const std::vector<BadInputProbe<T>> probes = bad_input_probes<U>();
-    std::map<std::string, std::string> library;
-    if constexpr (HasLibraryFunctions<B>) library = B::library_functions();
-    for (const DeclaredBadInput& d : B::declared_bad_input()) {
+    const std::vector<BadInputProbe<T>> probes = table->bad_input_probes();
+    const std::map<std::string, std::string>& library = table->library_functions;
+    for (const DeclaredBadInput& d : table->declared_bad_input) {
       const std::string id = std::string("bad_input.documented.") + to_string(d.input) + "[" + d.function + "]";
       const std::string text = d.function + " of a " + describe(d.input) + " returns " + to_string(d.outcome) +
                                ", as the library documents (" + d.evidence + ")";
@@ -118,11 +107,10 @@ void add_documented_bad_input_laws(Registry& r) {
 template <class B>
 void add_bad_input_laws(Registry& r) {
   add_documented_bad_input_laws<B>(r);
-  constexpr bool core = ChecksBadInput<B>;
-  const std::string needs = "orient's documented bad-input contract (checks_bad_input)";
+    const std::string needs = "orient's documented bad-input contract (checks_bad_input)";
 
-  law<core, B>(
-      r, "bad_input.zero_quaternion",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.zero_quaternion",
       "normalize(0) = identity, inverse(0) is NaN, to_matrix(0) is NaN; the checked variants report zero_norm",
       "exact (documented results)", "normalize, inverse, to_matrix", needs, [](auto tag) {
         OC_BACKEND(tag);
@@ -135,8 +123,8 @@ void add_bad_input_laws(Registry& r) {
         RC_ASSERT(orient::normalized_checked(z).error() == orient::Error::zero_norm);
         RC_ASSERT(orient::inverse_checked(z).error() == orient::Error::zero_norm);
       });
-  law<core, B>(
-      r, "bad_input.non_finite_quaternion_propagates",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.non_finite_quaternion_propagates",
       "a NaN or Inf component never yields a finite-looking result: normalize, inverse, rotate, to_matrix and "
       "multiply return non-finite values, and every checked variant reports non_finite",
       "exact (non-finiteness)", "normalize, inverse, rotate, to_matrix, multiply", needs, [](auto tag) {
@@ -154,8 +142,8 @@ void add_bad_input_laws(Registry& r) {
                   orient::Error::non_finite);
         RC_ASSERT(orient::euler_from_quat_checked(orient::all_euler_sequences[0], q).error() == orient::Error::non_finite);
       });
-  law<core, B>(
-      r, "bad_input.non_unit_where_unit_expected",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.non_unit_where_unit_expected",
       "rotate_checked and slerp_checked reject a quaternion whose |q|^2 is off 1 by more than unit_tolerance "
       "(128 eps) with not_unit; the sandwich rotation of any nonzero q rotates by normalize(q); to_matrix of "
       "any nonzero q is the rotation of normalize(q)",
@@ -176,8 +164,8 @@ void add_bad_input_laws(Registry& r) {
         OC_ASSERT(vectors_close(bk.rotate_sandwich(q, p), bk.rotate(u, p), ulps<T>(64), orient::norm(p)));
         OC_ASSERT(matrices_close(bk.to_matrix(q), bk.to_matrix(u), ulps<T>(16)));
       });
-  law<core, B>(
-      r, "bad_input.subnormal_components_are_ordinary",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.subnormal_components_are_ordinary",
       "a quaternion or vector whose components are subnormal (or the smallest normals, for MPFR) is ordinary "
       "finite input: it normalizes to a unit result",
       "4 eps: scaling by the largest component is exact, then one normalization", "normalize", needs, [](auto tag) {
@@ -193,8 +181,8 @@ void add_bad_input_laws(Registry& r) {
         const Vec3<T> v = orient::normalized(Vec3<T>{T(T(k0 + 1) * tiny), T(0), T(T(k1) * tiny)});
         OC_ASSERT(scalars_close(orient::norm(v), T(1), ulps<T>(4), T(1)));
       });
-  law<core, B>(
-      r, "bad_input.matrix_checks",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.matrix_checks",
       "from_matrix_checked rejects non-finite (non_finite), non-orthonormal (not_orthogonal) and reflecting "
       "(reflection) matrices; the plain from_matrix of a slightly non-orthogonal matrix is still a unit "
       "quaternion",
@@ -219,8 +207,8 @@ void add_bad_input_laws(Registry& r) {
         RC_ASSERT(orient::euler_from_matrix_checked(orient::all_euler_sequences[5], bad).error() ==
                   orient::Error::non_finite);
       });
-  law<core, B>(
-      r, "bad_input.zero_or_non_finite_axis",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.zero_or_non_finite_axis",
       "from_axis_angle with a zero axis is the identity, with a non-finite axis or angle it is NaN; the checked "
       "variant reports zero_norm or non_finite",
       "exact (documented results)", "from_axis_angle", needs, [](auto tag) {
@@ -241,8 +229,8 @@ void add_bad_input_laws(Registry& r) {
         RC_ASSERT(!orient::isfinite(bk.from_axis_angle(x, bad_angle)));
         RC_ASSERT(orient::quat_from_axis_angle_checked(x, bad_angle).error() == orient::Error::non_finite);
       });
-  law<core, B>(
-      r, "bad_input.two_vectors_zero_or_non_finite",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.two_vectors_zero_or_non_finite",
       "rotation_between with a zero vector is the identity, with a non-finite one NaN; the checked variant "
       "reports zero_norm or non_finite",
       "exact (documented results)", "rotation_between", needs, [](auto tag) {
@@ -262,8 +250,8 @@ void add_bad_input_laws(Registry& r) {
           RC_ASSERT(orient::rotation_between_checked(a, b).error() == orient::Error::non_finite);
         }
       });
-  law<core, B>(
-      r, "bad_input.non_finite_interpolation_parameter",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.non_finite_interpolation_parameter",
       "slerp with t = NaN or Inf returns a non-finite result and slerp_checked reports non_finite",
       "exact (non-finiteness)", "slerp", needs, [](auto tag) {
         OC_BACKEND(tag);
@@ -273,8 +261,8 @@ void add_bad_input_laws(Registry& r) {
         RC_ASSERT(!orient::isfinite(orient::slerp(p, q, t, orient::Path::shortest)));
         RC_ASSERT(!orient::isfinite(orient::nlerp(p, q, t, orient::Path::shortest)));
       });
-  law<core, B>(
-      r, "bad_input.non_finite_euler_angles",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.non_finite_euler_angles",
       "non-finite Euler angles give a NaN rotation, and the checked conversions report non_finite",
       "exact (non-finiteness)", "quat_from_euler, matrix_from_euler", needs, [](auto tag) {
         OC_BACKEND(tag);
@@ -288,8 +276,8 @@ void add_bad_input_laws(Registry& r) {
         RC_ASSERT(orient::quat_from_euler_checked(seq, a).error() == orient::Error::non_finite);
         RC_ASSERT(orient::matrix_from_euler_checked(seq, a).error() == orient::Error::non_finite);
       });
-  law<core, B>(
-      r, "bad_input.degenerate_matrices",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.degenerate_matrices",
       "orthonormalize and nearest_rotation of a zero or rank-deficient matrix still return a rotation (the "
       "documented fallback), and their checked variants report singular",
       "rotation to 16 eps (orthogonality and determinant)", "orthonormalize, nearest_rotation", needs, [](auto tag) {
@@ -306,8 +294,8 @@ void add_bad_input_laws(Registry& r) {
         RC_ASSERT(orient::orthonormalized_checked(m).error() == orient::Error::singular);
         RC_ASSERT(orient::nearest_rotation_checked(m).error() == orient::Error::singular);
       });
-  law<core, B>(
-      r, "bad_input.transform_without_inverse",
+  law<B>(
+      r, {Capability::checks_bad_input}, "bad_input.transform_without_inverse",
       "a transform with scale 0 has no inverse: inverse_checked reports zero_norm and the plain inverse is "
       "non-finite; a non-unit rotation is reported as not_unit",
       "exact (documented results)", "transform_inverse", needs, [](auto tag) {

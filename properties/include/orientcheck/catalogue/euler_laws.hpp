@@ -250,44 +250,41 @@ EulerAngles<T> draw_anywhere_or_near_lock(const EulerSequence& s, const std::str
 /// Add the Euler law `id` once per convention of B that `eligible(conventions, convention)`
 /// accepts, as "id[<convention name>]", each a property of its own with its own counterexample,
 /// so that a defect in one convention cannot hide another (the body gets the convention's
-/// index). A backend without Euler conventions (or `Applicable` false) gets the law as n/a, and
+/// index). A backend without Euler conventions (or without the capabilities `needs`) gets the law as n/a, and
 /// one whose conventions are all ineligible gets it n/a with "backend lists no <what>": never a
 /// vacuous pass.
-template <bool Applicable, class B, class Eligible, class Body>
-void per_convention(Registry& r, const std::string& id, const std::string& text, const std::string& tolerance,
-                    const std::string& functions, const std::string& needs, const std::string& what, Eligible eligible,
+template <class B, class Eligible, class Body>
+void per_convention(Registry& r, Needs needs, const std::string& id, const std::string& text, const std::string& tolerance,
+                    const std::string& functions, const std::string& needs_text, const std::string& what, Eligible eligible,
                     Body body) {
-  if constexpr (Applicable) {
-    const auto cs = backend_with<B>(nullptr).euler_conventions();
-    bool any = false;
-    for (std::size_t i = 0; i < cs.size(); ++i) {
-      if (!eligible(cs, cs[i])) continue;
-      any = true;
-      // A library may list the same sequence twice (Eigen: eulerAngles and EulerAngles): the
-      // second one is "<name> #2", and so on, so every id stays unique.
-      std::string name(orient::name(cs[i].sequence));
-      int same = 1;
-      for (std::size_t j = 0; j < i; ++j)
-        if (cs[j].sequence == cs[i].sequence) ++same;
-      if (same > 1) name += " #" + std::to_string(same);
-      r.add(id + "[" + name + "]", text, tolerance,
-            functions + " [" + name + ": " + cs[i].functions + "]", std::function<void(Trace*)>([body, i](Trace* rec) { body(BackendTag<B>{rec}, i); }));
-    }
-    if (!any) r.not_applicable(id, text, tolerance, "backend lists no " + what);
-  } else {
-    (void)eligible;
-    (void)body;
-    (void)functions;
-    (void)what;
-    r.not_applicable(id, text, tolerance, "backend has no " + needs);
+  const auto table = table_ptr<B>(r);
+  if (!table->has_all(needs)) {
+    r.not_applicable(id, text, tolerance, "backend has no " + needs_text);
+    return;
   }
+  const auto cs = backend_at<B>(r).euler_conventions();
+  bool any = false;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    if (!eligible(cs, cs[i])) continue;
+    any = true;
+    // A library may list the same sequence twice (Eigen: eulerAngles and EulerAngles): the
+    // second one is "<name> #2", and so on, so every id stays unique.
+    std::string name(orient::name(cs[i].sequence));
+    int same = 1;
+    for (std::size_t j = 0; j < i; ++j)
+      if (cs[j].sequence == cs[i].sequence) ++same;
+    if (same > 1) name += " #" + std::to_string(same);
+    r.add(id + "[" + name + "]", text, tolerance, functions + " [" + name + ": " + cs[i].functions + "]",
+          std::function<void(Trace*)>([body, i, table](Trace* rec) { body(BackendTag<B>{rec, table.get()}, i); }));
+  }
+  if (!any) r.not_applicable(id, text, tolerance, "backend lists no " + what);
 }
 
 template <class B>
 void add_euler_laws(Registry& r) {
   // ---- round trips -------------------------------------------------------------------------
-  per_convention<HasEuler<B>, B>(
-      r, "euler.angles_roundtrip",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.angles_roundtrip",
       "from_quat(to_quat(a)) = a for angles a in orient's canonical ranges with lock distance D >= 1e-2 "
       "(|cos b| for Tait-Bryan, |sin b| for proper Euler), in every convention the backend lists with a "
       "from_quat; angles compared modulo 2 pi. A convention without canonical ranges may instead return the "
@@ -320,8 +317,8 @@ void add_euler_laws(Registry& r) {
                 ", D = " + exact(d) + ", tolerance outer " + exact(tol_outer) + ", middle " + exact(tol_middle));
       });
 
-  per_convention<HasEuler<B>, B>(
-      r, "euler.rotation_roundtrip",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.rotation_roundtrip",
       "to_quat(from_quat(q)) = q as rotations for ANY rotation q (uniform, near identity, near pi, exact "
       "axes, negated) and for rotations built from angles at gimbal lock, within a few ulps of it, across "
       "the flag threshold and up to 1e-3 from it: the angles may differ there, the rotation may not",
@@ -342,8 +339,8 @@ void add_euler_laws(Registry& r) {
       });
 
   // ---- the meaning of a convention -------------------------------------------------------------
-  per_convention<HasEuler<B>, B>(
-      r, "euler.to_quat_is_defining_product",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.to_quat_is_defining_product",
       "to_quat(seq, a) is the product that defines the convention (euler.hpp): intrinsic (a0, a1, a2) is "
       "q_a0(t0) q_a1(t1) q_a2(t2), extrinsic is q_a2(t2) q_a1(t1) q_a0(t0), with q_e(t) = (cos t/2, sin t/2 e) "
       "about the coordinate axis e (the reference built with orient's quat_from_axis_angle and product); "
@@ -370,8 +367,8 @@ void add_euler_laws(Registry& r) {
                     ed::label(*c) + ": to_quat(" + ed::exact_angles(e) + ")");
       });
 
-  per_convention<HasEuler<B>, B>(
-      r, "euler.intrinsic_is_reversed_extrinsic",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.intrinsic_is_reversed_extrinsic",
       "to_quat(seq, (t0, t1, t2)) = to_quat(reversed(seq), (t2, t1, t0)) as rotations, for every convention "
       "whose reversed sequence (axes in reverse order, the other frame) the backend also lists: intrinsic "
       "x-y-z Euler angles are extrinsic z-y-x fixed angles (the seed's slide 17)",
@@ -398,8 +395,8 @@ void add_euler_laws(Registry& r) {
                     ed::label(*c) + " vs " + ed::label(*rev) + " at " + ed::exact_angles(e));
       });
 
-  per_convention<HasEuler<B>, B>(
-      r, "euler.canonical_ranges",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.canonical_ranges",
       "from_quat of any rotation (including rotations at and near gimbal lock) gives angles in orient's "
       "canonical ranges, for every convention that claims them (canonical_ranges): outer angles in (-pi, pi], "
       "middle angle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler), pi being the nearest T",
@@ -425,8 +422,8 @@ void add_euler_laws(Registry& r) {
       });
 
   // ---- gimbal lock -------------------------------------------------------------------------------
-  per_convention<HasEuler<B>, B>(
-      r, "euler.gimbal_flag",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.gimbal_flag",
       "for conventions that report gimbal lock, on rotations built from angles at and near lock: the flag is "
       "SET when the middle angle is within rounding of a lock value (lock distance D <= 2 eps: the nearest T "
       "to +-pi/2, 0 or pi, or up to 2 ulps from +-pi/2, 1 ulp from pi, any few ulps from 0), and CLEAR when "
@@ -455,8 +452,8 @@ void add_euler_laws(Registry& r) {
           RC_FAIL(ed::label(*c) + ": flagged away from lock, angles " + ed::exact_angles(e) + ", D = " + exact(d));
       });
 
-  per_convention<HasEuler<B> && ChecksBadInput<B>, B>(
-      r, "euler.at_lock_choice",
+  per_convention<B>(
+      r, {Capability::euler_conventions, Capability::checks_bad_input}, "euler.at_lock_choice",
       "orient's documented choice when the lock flag is set: the third intrinsic angle (the first extrinsic "
       "one) is exactly 0, and the first intrinsic angle carries the whole rotation about the aligned axes: "
       "wrap(b0 + k b2) of the generating intrinsic-order angles (k = sign(b1) times the sequence's parity "
@@ -497,8 +494,8 @@ void add_euler_laws(Registry& r) {
       });
 
   // ---- interpolation of Euler angles (the seed's slide 18) --------------------------------------
-  per_convention<HasEuler<B>, B>(
-      r, "euler.lerp_is_not_rotation_interpolation",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.lerp_is_not_rotation_interpolation",
       "Tait-Bryan conventions: the Euler lerp midpoint to_quat((a0 + a1)/2) is NOT the slerp midpoint "
       "normalized(q0 + q1') (q1' = +-to_quat(a1), sign-aligned with q0 = to_quat(a0)). Two classes. (A, proved) "
       "a0, a1 differ by d0, d2 in the outer angles (0.2 <= |di| <= pi/2) and not in the middle one, with "
@@ -579,8 +576,8 @@ void add_euler_laws(Registry& r) {
         }
       });
 
-  per_convention<HasEuler<B>, B>(
-      r, "euler.single_axis_lerp_is_slerp",
+  per_convention<B>(
+      r, {Capability::euler_conventions}, "euler.single_axis_lerp_is_slerp",
       "when two angle triples differ in ONE angle only (any of the three, by |d| <= 3 < pi), the Euler lerp "
       "midpoint IS the slerp midpoint: q(t) = L q_e(t_i + t d) R is a one-parameter subgroup times fixed "
       "rotations, i.e. a geodesic traversed at constant speed, in every convention (the positive case of "

@@ -80,12 +80,13 @@ void add_interpolation_laws(Registry& r) {
   using T = typename B::scalar;
   using R = ReferenceFor<T>;
   using namespace interp_detail;
-  if constexpr (!HasInterpolators<B>) {
+  if (!has<B>(r, Capability::interpolators)) {
     r.not_applicable("interp.*", "every interpolation law", "-", "backend has no interpolators");
   } else {
     // Each body fetches its method from the backend it is given (bk's interpolators, recording
     // into the runner's recorder), by index: the registration's copy records nowhere.
-    const std::vector<Interpolator<T>> methods = backend_with<B>(nullptr).interpolators();
+    const std::vector<Interpolator<T>> methods = backend_at<B>(r).interpolators();
+    const auto tbl = table_ptr<B>(r);
     for (std::size_t mi = 0; mi < methods.size(); ++mi) {
       const Interpolator<T>& m = methods[mi];
       const std::string tagname = "[" + m.name + "]";
@@ -98,8 +99,8 @@ void add_interpolation_laws(Registry& r) {
       r.add("interp.endpoint_start" + tagname, "f(p, q, 0) = p as a rotation",
             "16 eps: the weights at t = 0 are 1 and 0 to within a few roundings, then a normalization",
             m.functions,
-            [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+            [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
               const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
               tag_pair(p, q);
               OC_ASSERT(rotations_close(fn(p, q, T(0)), p, ulps<T>(16)));
@@ -108,8 +109,8 @@ void add_interpolation_laws(Registry& r) {
       r.add("interp.endpoint_end" + tagname, "f(p, q, 1) = q as a rotation",
             "16 eps: the weights at t = 1 are 0 and 1 to within a few roundings, then a normalization",
             m.functions,
-            [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+            [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
               const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
               tag_pair(p, q);
               OC_ASSERT(rotations_close(fn(p, q, T(1)), q, ulps<T>(16)));
@@ -120,8 +121,8 @@ void add_interpolation_laws(Registry& r) {
       if (tr.normalizes) {
         r.add("interp.unit" + tagname, "|f(p, q, t)| = 1 for a normalizing method",
               "8 eps: a normalization is a sum of 4 squares, a square root and a product (or division)",
-              m.functions, [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              m.functions, [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
@@ -136,8 +137,8 @@ void add_interpolation_laws(Registry& r) {
             "p . q < 0) times 2/sin(alpha): the plane is then fixed by q - (p . q)p of size sin(alpha), and a "
             "normalization divides by |lerp| >= sin(alpha)/2. Exact antipodes (sin(alpha) < eps) have no plane: "
             "not asserted",
-            m.functions, [mi, tr](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+            m.functions, [mi, tr, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
               const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
               const T t = gen::draw(gen::unit_real<T>(), "t");
               tag_pair(p, q);
@@ -159,8 +160,8 @@ void add_interpolation_laws(Registry& r) {
         r.add("interp.symmetric" + tagname, "f(p, q, t) = f(q, p, 1 - t) as rotations",
               "32 eps: two evaluations (<= 16 eps each on the short arc; t and 1 - t are both exact for the "
               "generated t = k/2^p)",
-              m.functions, [mi, tr](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              m.functions, [mi, tr, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
@@ -190,8 +191,8 @@ void add_interpolation_laws(Registry& r) {
             "the 4D angle from p to f(p, q, t) does not decrease as t grows (p taken with the sign of the "
             "method's own start f(p, q, 0): a method may run its path from -p, the same rotation)",
             "16 eps of slack between the two angles: each is computed to ~8 eps", m.functions,
-            [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+            [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
               const auto [p0, q] = *gen::rotation_pair<T>().as("keys (p, q)");
               T t1 = gen::draw(gen::unit_real<T>(), "t1 (swapped with t2 if larger)");
               T t2 = gen::draw(gen::unit_real<T>(), "t2 (swapped with t1 if smaller)");
@@ -211,8 +212,8 @@ void add_interpolation_laws(Registry& r) {
         r.add("interp.shortest_path" + tagname,
               "f never rotates further from p than q is: angle(p, f(p, q, t)) <= angle(p, q) (the short arc, "
               "also when p . q < 0)",
-              "16 eps: two rotation angles measured to ~8 eps each", m.functions, [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              "16 eps: two rotation angles measured to ~8 eps each", m.functions, [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
@@ -227,8 +228,8 @@ void add_interpolation_laws(Registry& r) {
                 "f(p, q, 1/2) is the rotation halfway between p and q: angle(p, f) = angle(p, q)/2 (a symmetric "
                 "method in the plane of p and q must hit the bisector)",
                 "32 eps + 4 eps * angle: the midpoint's direction to 16 eps, and two angle measurements", m.functions,
-                [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+                [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                   const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                   tag_pair(p, q);
                   const T theta = orient::angle_between(p, q);
@@ -239,8 +240,8 @@ void add_interpolation_laws(Registry& r) {
           r.add("interp.long_way_without_shortest_path" + tagname,
                 "without shortest path, interpolating toward q with p . q < 0 takes the long way (the seed's slide "
                 "49): the midpoint is pi - theta/2 from p instead of theta/2",
-                "32 eps + 4 eps * angle, times the long arc's condition number 1/sin(alpha)", m.functions, [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+                "32 eps + 4 eps * angle, times the long arc's condition number 1/sin(alpha)", m.functions, [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                   auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q; q is negated if p . q > 0)");
                   if (orient::dot(p, q) > T(0)) q = -q;  // make the long way the given one
                   tag_pair(p, q);
@@ -266,8 +267,8 @@ void add_interpolation_laws(Registry& r) {
                             "to 1e-40; the method's rounding is at most ~16 eps per component"
                           : "64 eps of angle on top of the exact-arithmetic error: at most ~20 rounded steps of "
                             "magnitude <= 1, see the header",
-              m.functions, [mi, ref_fn, tr, exact_claim](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              m.functions, [mi, ref_fn, tr, exact_claim, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
@@ -307,8 +308,8 @@ void add_interpolation_laws(Registry& r) {
       // ---- exact slerp: constant angular velocity (the seed's slides 8 and 42) ----
       if (tr.exact_slerp && tr.shortest_path) {
         r.add("interp.constant_angular_velocity" + tagname, "angle(p, f(p, q, t)) = t * angle(p, q): equal intervals of angle",
-              "32 eps + 8 eps * angle: the result's rounding (16 eps) and two angle measurements", m.functions, [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              "32 eps + 8 eps * angle: the result's rounding (16 eps) and two angle measurements", m.functions, [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 const T t = gen::draw(gen::unit_real<T>(), "t");
                 tag_pair(p, q);
@@ -320,8 +321,8 @@ void add_interpolation_laws(Registry& r) {
               "slerp(identity, q, 1/2) rotates by half of q's angle about q's axis (the seed's slide 50: use slerp "
               "with the identity, not 0.5 q)",
               "32 eps: slerp's rounding and the axis-angle construction of the expected half rotation", m.functions,
-              [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const Quat<T> q = orient::canonical(*gen::rotation<T>().as("q (before canonical)"));
                 tag_rotation(q);
                 const orient::AxisAngle<T> aa = orient::axis_angle_from_quat(q);
@@ -335,8 +336,8 @@ void add_interpolation_laws(Registry& r) {
         r.add("interp.lerp_is_not_unit" + tagname,
               "the halfway lerp of two unit quaternions is shorter than 1: |lerp(p, q, 1/2)| = cos(alpha/2) "
               "(it cuts across the sphere)",
-              "8 eps relative: the blend and the norm", m.functions, [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              "8 eps relative: the blend and the norm", m.functions, [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 tag_pair(p, q);
                 const T alpha = angle4(p, orient::dot(p, q) < T(0) ? Quat<T>(-q) : q);
@@ -350,8 +351,8 @@ void add_interpolation_laws(Registry& r) {
               "t in [0.4, 0.6] exceeds a fifth of the whole (the seed's slides 9 and 43)",
               "a separation: in exact arithmetic the excess over 0.2 * angle is > 6e-4 rad for 4D angles >= 0.25 "
               "(nlerp's rate at t = 1/2 is 2 tan(alpha/2) > alpha); asserted > 0, far above 32 eps of rounding",
-              m.functions, [mi](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+              m.functions, [mi, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
                 const auto [p, q] = *gen::rotation_pair<T>().as("keys (p, q)");
                 tag_pair(p, q);
                 const T alpha = angle4(p, orient::dot(p, q) < T(0) ? Quat<T>(-q) : q);
@@ -366,12 +367,12 @@ void add_interpolation_laws(Registry& r) {
   }
 
   // ---- keyframe preprocessing (the seed's slide 49) ----
-  law<HasKeyframeAlignment<B>, B>(
-      r, "keyframes.consecutive_dots_nonnegative",
+  law<B>(
+      r, {Capability::align_keyframe_signs}, "keyframes.consecutive_dots_nonnegative",
       "after sign alignment, consecutive keys have p_i . p_(i+1) >= 0, and every key is the same rotation as before",
       "exact: only signs change", "align_keyframe_signs", "align_keyframe_signs", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T is the enclosing function's scalar
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const std::size_t n = *gen::uniform_int<std::size_t>(0, 12).as("number of keys");
         std::vector<Quat<T>> keys, before;
         for (std::size_t i = 0; i < n; ++i) keys.push_back(*gen::rotation<T>().as("key " + std::to_string(i)));

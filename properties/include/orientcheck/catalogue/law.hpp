@@ -1,54 +1,79 @@
 // orientcheck/catalogue/law.hpp — how a law is added for a backend.
+//
+// The catalogue is compiled for B = ErasedBackend<T> only (erased_backend.hpp); the table of
+// the backend being registered travels in the Registry (Registry::backend()), and each law
+// states the capabilities it needs. A law whose capabilities the table lacks is registered as
+// n/a with "backend has no <needs>", never run and never counted as passed.
 #pragma once
 
+#include <any>
+#include <initializer_list>
+#include <memory>
 #include <string>
-#include <type_traits>
 #include <utility>
 
 #include "../backend.hpp"
+#include "../erased_backend.hpp"
 #include "../registry.hpp"
 
 namespace orientcheck {
 
-/// Carries the backend type into a law's body, and the recorder its calls go to (the runner's,
-/// registry.hpp; nullptr when nobody records). The body is a generic lambda taking a BackendTag,
-/// so it is instantiated only for backends that have the capabilities it needs.
+template <class B>
+using TableOf = BackendTable<typename B::scalar>;
+
+/// Carries the backend type into a law's body, with the recorder its calls go to (the runner's,
+/// registry.hpp; nullptr when nobody records) and the backend's table.
 template <class B>
 struct BackendTag {
   using type = B;
   Trace* recorder = nullptr;
+  const TableOf<B>* table = nullptr;
 };
 
-/// The backend object a law calls: B made with the recorder when B records (Traced<B>,
-/// traced.hpp), else a plain B (a backend of static functions only).
+/// The backend object a law body calls (bk.multiply(a, b)): the table, recording into the tag's recorder.
 template <class B>
-B backend_with(Trace* recorder) {
-  if constexpr (std::is_constructible_v<B, Trace*>) {
-    return B(recorder);
-  } else {
-    (void)recorder;
-    return B{};
-  }
+B backend_with(const BackendTag<B>& tag) {
+  return B(tag.table, tag.recorder);
 }
 
-/// Interpolation method i of the backend made with `recorder` (its calls recorded there).
+/// The table of the backend `r` is registering laws for.
 template <class B>
-auto method_fn(Trace* recorder, std::size_t i) {
-  return backend_with<B>(recorder).interpolators()[i].fn;
+std::shared_ptr<const TableOf<B>> table_ptr(const Registry& r) {
+  return std::any_cast<std::shared_ptr<const TableOf<B>>>(r.backend());
 }
 
-/// Add the law `id` for backend B when `Applicable` (its capabilities are present), otherwise
-/// record it as n/a with "backend has no <needs>".
-template <bool Applicable, class B, class Body>
-void law(Registry& r, std::string id, std::string text, std::string tolerance, std::string functions,
-         std::string needs, Body body, bool expected_to_fail = false) {
-  if constexpr (Applicable) {
+/// The backend at registration time (its Euler conventions and interpolators are listed then), recording nowhere.
+template <class B>
+B backend_at(const Registry& r) {
+  return B(table_ptr<B>(r).get(), nullptr);
+}
+
+/// Whether the registered backend has capability c.
+template <class B>
+bool has(const Registry& r, Capability c) {
+  return table_ptr<B>(r)->has(c);
+}
+
+/// Interpolation method i of the backend, its calls recorded into `recorder`.
+template <class B>
+auto method_fn(const std::shared_ptr<const TableOf<B>>& table, Trace* recorder, std::size_t i) {
+  return B(table.get(), recorder).interpolators()[i].fn;
+}
+
+using Needs = std::initializer_list<Capability>;
+
+/// Add the law `id` when the backend has every capability in `needs`, otherwise record it as
+/// n/a with "backend has no <needs_text>".
+template <class B, class Body>
+void law(Registry& r, Needs needs, std::string id, std::string text, std::string tolerance, std::string functions,
+         std::string needs_text, Body body, bool expected_to_fail = false) {
+  std::shared_ptr<const TableOf<B>> table = table_ptr<B>(r);
+  if (table->has_all(needs)) {
     r.add(std::move(id), std::move(text), std::move(tolerance), std::move(functions),
-          std::function<void(Trace*)>([body](Trace* rec) { body(BackendTag<B>{rec}); }), expected_to_fail);
+          std::function<void(Trace*)>([body, table](Trace* rec) { body(BackendTag<B>{rec, table.get()}); }),
+          expected_to_fail);
   } else {
-    (void)body;
-    (void)functions;
-    r.not_applicable(std::move(id), std::move(text), std::move(tolerance), "backend has no " + needs);
+    r.not_applicable(std::move(id), std::move(text), std::move(tolerance), "backend has no " + needs_text);
   }
 }
 
@@ -59,5 +84,5 @@ void law(Registry& r, std::string id, std::string text, std::string tolerance, s
 #define OC_BACKEND(tag)                                                   \
   using BK = typename decltype(tag)::type;                                \
   using T = typename BK::scalar;                                          \
-  [[maybe_unused]] const BK bk = ::orientcheck::backend_with<BK>((tag).recorder); \
+  [[maybe_unused]] const BK bk = ::orientcheck::backend_with<BK>(tag);    \
   (void)sizeof(T)

@@ -102,8 +102,8 @@ template <class B>
 void add_matrix_laws(Registry& r) {
 
   // ---- quaternion <-> matrix round trips ----
-  law<HasToMatrix<B> && HasFromMatrix<B>, B>(
-      r, "matrix.quat_roundtrip",
+  law<B>(
+      r, {Capability::to_matrix, Capability::from_matrix}, "matrix.quat_roundtrip",
       "from_matrix(to_matrix(q)) = q as rotations, for every class of q, near pi included (where the "
       "trace-only formula loses all precision because 1 + trace -> 0)",
       "40 eps (angle): to_matrix leaves entries within 4 eps of the exact rotation (6 eps for a library "
@@ -116,8 +116,8 @@ void add_matrix_laws(Registry& r) {
         tag_rotation(q);
         OC_ASSERT(rotations_close(bk.from_matrix(bk.to_matrix(q)), q, ulps<T>(40)));
       });
-  law<HasToMatrix<B> && HasFromMatrix<B>, B>(
-      r, "matrix.matrix_roundtrip",
+  law<B>(
+      r, {Capability::to_matrix, Capability::from_matrix}, "matrix.matrix_roundtrip",
       "to_matrix(from_matrix(M)) = M for rotation matrices M (built as orient::matrix_from_quat of a "
       "generated q)",
       "48 eps per entry: from_matrix is within 30 eps of angle of M's rotation, plus 4 eps for M being "
@@ -130,8 +130,8 @@ void add_matrix_laws(Registry& r) {
         const Mat3<T> m = orient::matrix_from_quat(q);
         OC_ASSERT(matrices_close(bk.to_matrix(bk.from_matrix(m)), m, ulps<T>(48)));
       });
-  law<HasFromMatrix<B>, B>(
-      r, "matrix.from_matrix_is_unit", "from_matrix(M) is a unit quaternion for a rotation matrix M",
+  law<B>(
+      r, {Capability::from_matrix}, "matrix.from_matrix_is_unit", "from_matrix(M) is a unit quaternion for a rotation matrix M",
       "16 eps relative: a library need not normalize; Shepperd's components are then within 5 eps each and "
       "the radicand term within 4 eps (header), so |q| = 1 within 15 eps, plus the norm's rounding",
       "from_matrix", "from_matrix", [](auto tag) {
@@ -140,8 +140,8 @@ void add_matrix_laws(Registry& r) {
         tag_rotation(q);
         OC_ASSERT(scalars_close(orient::norm(bk.from_matrix(orient::matrix_from_quat(q))), T(1), ulps<T>(16), T(1)));
       });
-  law<HasToMatrix<B> && HasFromMatrix<B>, B>(
-      r, "matrix.from_matrix_sign_blind",
+  law<B>(
+      r, {Capability::to_matrix, Capability::from_matrix}, "matrix.from_matrix_sign_blind",
       "from_matrix(to_matrix(q)) and from_matrix(to_matrix(-q)) are the same rotation: the matrix forgets "
       "the sign of q, and decoding must not depend on which sign produced it",
       "80 eps (angle): each side is within 40 eps of q as a rotation (matrix.quat_roundtrip)",
@@ -153,8 +153,8 @@ void add_matrix_laws(Registry& r) {
       });
 
   // ---- nearest rotation (Frobenius) ----
-  law<HasNearestRotation<B>, B>(
-      r, "matrix.nearest_rotation_is_rotation",
+  law<B>(
+      r, {Capability::nearest_rotation}, "matrix.nearest_rotation_is_rotation",
       "nearest_rotation(M) is orthonormal with determinant +1, for slightly non-orthogonal M (entries "
       "perturbed by up to 2^-4)",
       "32 eps for max|R^T R - I| and for |det R - 1|: a rotation assembled from a unit quaternion is "
@@ -166,8 +166,8 @@ void add_matrix_laws(Registry& r) {
         matrix_laws_detail::tag_orthogonality(m);
         OC_ASSERT(matrix_laws_detail::rotation_within(bk.nearest_rotation(m), ulps<T>(32)));
       });
-  law<HasNearestRotation<B>, B>(
-      r, "matrix.nearest_rotation_fixes_rotations", "nearest_rotation(R) = R for a rotation matrix R",
+  law<B>(
+      r, {Capability::nearest_rotation}, "matrix.nearest_rotation_fixes_rotations", "nearest_rotation(R) = R for a rotation matrix R",
       "32 eps per entry: R is a rotation to 4 eps per entry, so its nearest rotation is within 4 eps "
       "(per entry) of it; the problem is well conditioned (for Bar-Itzhack's 4x4 matrix K of a rotation the "
       "eigenvalues are 3, -1, -1, -1: gap 4 against |K| = 3, so the eigenvector moves by about the rounding of "
@@ -179,8 +179,8 @@ void add_matrix_laws(Registry& r) {
         const Mat3<T> m = orient::matrix_from_quat(q);
         OC_ASSERT(matrices_close(bk.nearest_rotation(m), m, ulps<T>(32)));
       });
-  law<HasNearestRotation<B>, B>(
-      r, "matrix.nearest_rotation_removes_symmetric_perturbation",
+  law<B>(
+      r, {Capability::nearest_rotation}, "matrix.nearest_rotation_removes_symmetric_perturbation",
       "nearest_rotation(R (I + S)) = R for a rotation R and a small symmetric S (|S_ij| <= 1/8, so I + S is "
       "positive definite): R (I + S) is a polar decomposition, and its orthogonal factor is the nearest "
       "orthogonal matrix; with det R = +1 it is the nearest rotation",
@@ -205,8 +205,8 @@ void add_matrix_laws(Registry& r) {
         RC_TAG(size < T(1e-9) ? "perturbation: < 1e-9" : (size < T(1e-3) ? "perturbation: < 1e-3" : "perturbation: >= 1e-3"));
         OC_ASSERT(matrices_close(bk.nearest_rotation(m), rot, ulps<T>(64)));
       });
-  law<HasNearestRotation<B>, B>(
-      r, "matrix.nearest_rotation_is_nearest",
+  law<B>(
+      r, {Capability::nearest_rotation}, "matrix.nearest_rotation_is_nearest",
       "|nearest_rotation(M) - M|_F <= |G - M|_F for the other repairs G = orthonormalize(M) (Gram-Schmidt) "
       "and G = to_matrix(from_matrix(M)) (Shepperd's quaternion of a non-rotation), both computed by orient "
       "as competitors, for slightly non-orthogonal M",
@@ -233,8 +233,8 @@ void add_matrix_laws(Registry& r) {
       });
 
   // ---- Gram-Schmidt (mat3.hpp: the seed's repair, slide 13) ----
-  law<HasOrthonormalize<B>, B>(
-      r, "matrix.gram_schmidt_is_rotation",
+  law<B>(
+      r, {Capability::orthonormalize}, "matrix.gram_schmidt_is_rotation",
       "orthonormalize(M) (Gram-Schmidt) is orthonormal with determinant +1, for slightly non-orthogonal M",
       "16 eps for max|G^T G - I| and for |det G - 1|: two unit columns (normalizations, 2 eps each), the "
       "second orthogonal to the first to 3 eps (a projection of nearly orthogonal columns is well "
@@ -245,8 +245,8 @@ void add_matrix_laws(Registry& r) {
         matrix_laws_detail::tag_orthogonality(m);
         OC_ASSERT(matrix_laws_detail::rotation_within(bk.orthonormalize(m), ulps<T>(16)));
       });
-  law<HasOrthonormalize<B>, B>(
-      r, "matrix.gram_schmidt_fixes_rotations", "orthonormalize(R) = R for a rotation matrix R",
+  law<B>(
+      r, {Capability::orthonormalize}, "matrix.gram_schmidt_fixes_rotations", "orthonormalize(R) = R for a rotation matrix R",
       "24 eps per entry: R's columns are unit and orthogonal to 8 eps (entries within 4 eps of an exact "
       "rotation), so normalizing moves column 0 by <= 8 eps + 2, the projection moves column 1 by <= 8 + 8 eps "
       "(its dot with column 0, then a renormalization), and the cross product of the two differs from column "
@@ -258,8 +258,8 @@ void add_matrix_laws(Registry& r) {
         const Mat3<T> m = orient::matrix_from_quat(q);
         OC_ASSERT(matrices_close(bk.orthonormalize(m), m, ulps<T>(24)));
       });
-  law<HasOrthonormalize<B>, B>(
-      r, "matrix.gram_schmidt_keeps_first_column_direction",
+  law<B>(
+      r, {Capability::orthonormalize}, "matrix.gram_schmidt_keeps_first_column_direction",
       "column 0 of orthonormalize(M) is column 0 of M normalized, for slightly non-orthogonal M scaled by "
       "2^-20 .. 2^20 (Gram-Schmidt depends on the column order: the first column keeps its direction)",
       "8 eps relative: two independent normalizations of the same vector (orient's for the reference), each "
@@ -273,8 +273,8 @@ void add_matrix_laws(Registry& r) {
       });
 
   // ---- matrix interpolation (slides 13-15) ----
-  law<HasMatrixLerp<B>, B>(
-      r, "matrix.halfway_lerp_is_not_rotation",
+  law<B>(
+      r, {Capability::lerp_matrices}, "matrix.halfway_lerp_is_not_rotation",
       "the elementwise halfway matrix (R0 + R1)/2 of two rotations at relative angle theta >= 1/8 is not a "
       "rotation: its orthogonality error max|H^T H - I| is at least sin^2(theta/2)/3 (the seed's slide 13: "
       "the basis vectors get shorter in the middle)",
@@ -296,8 +296,8 @@ void add_matrix_laws(Registry& r) {
         const T err = orient::orthogonality_error(h);
         if (!(err > bound)) RC_FAIL("orthogonality error " + exact(err) + " <= sin^2(theta/2)/3 = " + exact(bound));
       });
-  law<HasMatrixLerp<B> && HasOrthonormalize<B>, B>(
-      r, "matrix.gram_schmidt_repairs_halfway_lerp",
+  law<B>(
+      r, {Capability::lerp_matrices, Capability::orthonormalize}, "matrix.gram_schmidt_repairs_halfway_lerp",
       "orthonormalize((R0 + R1)/2) is a rotation for two rotations at relative angle theta in [1/8, pi - 2^-10] "
       "(the seed's slide 13 repair). Near pi the halfway matrix is close to rank 1 (R0 n n^T), so its first "
       "two columns are nearly parallel (down to an angle of about 2^-11): this is where a single "
@@ -312,8 +312,8 @@ void add_matrix_laws(Registry& r) {
         const Mat3<T> h = bk.lerp_matrices(orient::matrix_from_quat(q0), orient::matrix_from_quat(q1), T(0.5));
         OC_ASSERT(matrix_laws_detail::rotation_within(bk.orthonormalize(h), ulps<T>(16)));
       });
-  law<HasMatrixInterpolation<B>, B>(
-      r, "matrix.matrix_interpolation_is_slerp",
+  law<B>(
+      r, {Capability::interpolate_matrices}, "matrix.matrix_interpolation_is_slerp",
       "interpolate_matrices(M0, M1, t) = to_matrix(slerp(q0, q1, t, shortest path)) for M_i = "
       "orient::matrix_from_quat(q_i), t in [0, 1] (the slerp computed by orient in T), and the result is a "
       "rotation. When the relative angle is within 128 eps of pi the shorter way round is not determined by "
@@ -344,8 +344,8 @@ void add_matrix_laws(Registry& r) {
           OC_ASSERT(matrices_close(got, want, tol));
         }
       });
-  law<HasMatrixInterpolation<B>, B>(
-      r, "matrix.matrix_interpolation_endpoints",
+  law<B>(
+      r, {Capability::interpolate_matrices}, "matrix.matrix_interpolation_endpoints",
       "interpolate_matrices(M0, M1, 0) = M0 and interpolate_matrices(M0, M1, 1) = M1",
       "64 eps per entry, as matrix_interpolation_is_slerp (at t = 1 the whole logarithm-exponential round trip "
       "is taken; both ways round reach M1, so there is no path ambiguity here)",

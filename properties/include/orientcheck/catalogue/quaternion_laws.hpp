@@ -20,8 +20,8 @@ namespace orientcheck {
 template <class B>
 void add_quaternion_laws(Registry& r) {
   // ---- double cover (the seed's slide 41) ----
-  law<HasRotate<B>, B>(
-      r, "double_cover.rotate", "rotate(q, p) = rotate(-q, p): q and -q rotate every vector to the same place",
+  law<B>(
+      r, {Capability::rotate}, "double_cover.rotate", "rotate(q, p) = rotate(-q, p): q and -q rotate every vector to the same place",
       "16 eps relative to |p|: two closed-form rotations, 8 eps each", "rotate", "rotate", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> q = *gen::rotation<T>().as("q");
@@ -29,8 +29,8 @@ void add_quaternion_laws(Registry& r) {
         tag_rotation(q);
         OC_ASSERT(vectors_close(bk.rotate(-q, p), bk.rotate(q, p), ulps<T>(16), orient::norm(p)));
       });
-  law<HasToMatrix<B>, B>(
-      r, "double_cover.matrix", "to_matrix(q) = to_matrix(-q): q and -q have the same rotation matrix",
+  law<B>(
+      r, {Capability::to_matrix}, "double_cover.matrix", "to_matrix(q) = to_matrix(-q): q and -q have the same rotation matrix",
       "8 eps per entry: each entry is 1 - 2(a^2 + b^2) or 2(ab +- cd) of unit components, <= 4 eps each side",
       "to_matrix", "to_matrix", [](auto tag) {
         OC_BACKEND(tag);
@@ -40,8 +40,8 @@ void add_quaternion_laws(Registry& r) {
       });
 
   // ---- inverse (slides 36-37) ----
-  law<HasMultiply<B> && HasInverse<B>, B>(
-      r, "inverse.unit_right", "q * inverse(q) = identity for unit q",
+  law<B>(
+      r, {Capability::multiply, Capability::inverse}, "inverse.unit_right", "q * inverse(q) = identity for unit q",
       "16 eps (4-vector distance): the inverse of a unit q is within 4 eps of conj(q), the product adds 4 eps "
       "per component",
       "multiply, inverse", "multiply, inverse", [](auto tag) {
@@ -50,16 +50,16 @@ void add_quaternion_laws(Registry& r) {
         tag_rotation(q);
         OC_ASSERT(quats_close(bk.multiply(q, bk.inverse(q)), Quat<T>::identity(), ulps<T>(16)));
       });
-  law<HasMultiply<B> && HasInverse<B>, B>(
-      r, "inverse.unit_left", "inverse(q) * q = identity for unit q", "16 eps, as inverse.unit_right",
+  law<B>(
+      r, {Capability::multiply, Capability::inverse}, "inverse.unit_left", "inverse(q) * q = identity for unit q", "16 eps, as inverse.unit_right",
       "multiply, inverse", "multiply, inverse", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
         OC_ASSERT(quats_close(bk.multiply(bk.inverse(q), q), Quat<T>::identity(), ulps<T>(16)));
       });
-  law<HasMultiply<B> && HasInverse<B>, B>(
-      r, "inverse.non_unit_right",
+  law<B>(
+      r, {Capability::multiply, Capability::inverse}, "inverse.non_unit_right",
       "q * inverse(q) = identity for non-unit q, with norms spanning the scalar's exponent range",
       "16 eps: inverse(q) = conj(q)/|q|^2 is a scaling of conj(q) computed to a few eps when |q|^2 is "
       "evaluated without overflow; the product of q and its inverse then behaves as for unit q",
@@ -69,16 +69,16 @@ void add_quaternion_laws(Registry& r) {
         RC_TAG(orient::norm(q) > T(1e10) ? "norm: huge" : (orient::norm(q) < T(1e-10) ? "norm: tiny" : "norm: moderate"));
         OC_ASSERT(quats_close(bk.multiply(q, bk.inverse(q)), Quat<T>::identity(), ulps<T>(16)));
       });
-  law<HasMultiply<B> && HasInverse<B>, B>(
-      r, "inverse.non_unit_left", "inverse(q) * q = identity for non-unit q", "16 eps, as inverse.non_unit_right",
+  law<B>(
+      r, {Capability::multiply, Capability::inverse}, "inverse.non_unit_left", "inverse(q) * q = identity for non-unit q", "16 eps, as inverse.non_unit_right",
       "multiply, inverse", "multiply, inverse", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> q = *gen::non_unit_quaternion<T>().as("q");
         RC_TAG(orient::norm(q) > T(1e10) ? "norm: huge" : (orient::norm(q) < T(1e-10) ? "norm: tiny" : "norm: moderate"));
         OC_ASSERT(quats_close(bk.multiply(bk.inverse(q), q), Quat<T>::identity(), ulps<T>(16)));
       });
-  law<HasInverse<B> && HasConjugate<B>, B>(
-      r, "inverse.is_conjugate_for_unit", "inverse(q) = conjugate(q) for unit q",
+  law<B>(
+      r, {Capability::inverse, Capability::conjugate}, "inverse.is_conjugate_for_unit", "inverse(q) = conjugate(q) for unit q",
       "8 eps: |q|^2 = 1 within 2 eps for a normalized q, and dividing by it adds 1 eps per component",
       "inverse, conjugate", "inverse, conjugate", [](auto tag) {
         OC_BACKEND(tag);
@@ -86,8 +86,8 @@ void add_quaternion_laws(Registry& r) {
         tag_rotation(q);
         OC_ASSERT(quats_close(bk.inverse(q), bk.conjugate(q), ulps<T>(8)));
       });
-  law<HasMultiply<B> && HasInverse<B>, B>(
-      r, "inverse.of_product", "inverse(q1 * q0) = inverse(q0) * inverse(q1)",
+  law<B>(
+      r, {Capability::multiply, Capability::inverse}, "inverse.of_product", "inverse(q1 * q0) = inverse(q0) * inverse(q1)",
       "24 eps: one product and one inverse on each side (4 eps + 4 eps), plus |q1 q0| = 1 only within 4 eps",
       "multiply, inverse", "multiply, inverse", [](auto tag) {
         OC_BACKEND(tag);
@@ -96,8 +96,8 @@ void add_quaternion_laws(Registry& r) {
         OC_ASSERT(quats_close(bk.inverse(bk.multiply(q1, q0)), bk.multiply(bk.inverse(q0), bk.inverse(q1)),
                               ulps<T>(24)));
       });
-  law<HasRotate<B> && HasInverse<B>, B>(
-      r, "inverse.rotate_back", "rotate(inverse(q), rotate(q, p)) = p",
+  law<B>(
+      r, {Capability::rotate, Capability::inverse}, "inverse.rotate_back", "rotate(inverse(q), rotate(q, p)) = p",
       "24 eps relative to |p|: two rotations (8 eps each) and the inverse's 4 eps", "rotate, inverse",
       "rotate, inverse", [](auto tag) {
         OC_BACKEND(tag);
@@ -108,8 +108,8 @@ void add_quaternion_laws(Registry& r) {
       });
 
   // ---- concatenation order (slide 40) ----
-  law<HasMultiply<B> && HasRotate<B>, B>(
-      r, "concat.rotate_composition",
+  law<B>(
+      r, {Capability::multiply, Capability::rotate}, "concat.rotate_composition",
       "rotate(q1 * q0, p) = rotate(q1, rotate(q0, p)): the product applies its right factor first",
       "32 eps relative to |p|: three rotations' rounding (8 eps each) plus the product's 4 eps, which the "
       "closed form doubles because |q1 q0| is unit only to 4 eps",
@@ -121,16 +121,16 @@ void add_quaternion_laws(Registry& r) {
         OC_ASSERT(vectors_close(bk.rotate(bk.multiply(q1, q0), p), bk.rotate(q1, bk.rotate(q0, p)), ulps<T>(32),
                                 orient::norm(p)));
       });
-  law<HasMultiply<B>, B>(
-      r, "concat.associative", "(a * b) * c = a * (b * c)",
+  law<B>(
+      r, {Capability::multiply}, "concat.associative", "(a * b) * c = a * (b * c)",
       "16 eps: two products on each side, 4 eps each, on unit operands", "multiply", "multiply", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> a = *gen::rotation<T>().as("a"), b = *gen::rotation<T>().as("b"), c = *gen::rotation<T>().as("c");
         tag_rotation(a);
         OC_ASSERT(quats_close(bk.multiply(bk.multiply(a, b), c), bk.multiply(a, bk.multiply(b, c)), ulps<T>(16)));
       });
-  law<HasMultiply<B>, B>(
-      r, "concat.identity", "identity * q = q * identity = q",
+  law<B>(
+      r, {Capability::multiply}, "concat.identity", "identity * q = q * identity = q",
       "2 eps: every product has a factor 0 or 1, so any reasonable evaluation order is exact or within 1 "
       "rounding per component",
       "multiply", "multiply", [](auto tag) {
@@ -140,8 +140,8 @@ void add_quaternion_laws(Registry& r) {
         OC_ASSERT(quats_close(bk.multiply(Quat<T>::identity(), q), q, ulps<T>(2)));
         OC_ASSERT(quats_close(bk.multiply(q, Quat<T>::identity()), q, ulps<T>(2)));
       });
-  law<HasMultiply<B>, B>(
-      r, "concat.commutator",
+  law<B>(
+      r, {Capability::multiply}, "concat.commutator",
       "q1 * q0 - q0 * q1 = (0, 2 v1 x v0): the product does not commute unless the vector parts are parallel "
       "(the seed's slide 35), and it is the Hamilton product, not JPL's (whose commutator has the opposite sign)",
       "16 eps: two products (4 eps each per component) and a cross product of unit-bounded vectors (4 eps)",
@@ -152,8 +152,8 @@ void add_quaternion_laws(Registry& r) {
         RC_CLASSIFY(orient::norm(c) > T(1e-3), "non-commuting pair (|v1 x v0| > 5e-4)");
         OC_ASSERT(quats_close(bk.multiply(q1, q0) - bk.multiply(q0, q1), Quat<T>::from_parts(T(0), c), ulps<T>(16)));
       });
-  law<HasMultiply<B> && HasToMatrix<B>, B>(
-      r, "concat.matrix_homomorphism", "to_matrix(q1 * q0) = to_matrix(q1) * to_matrix(q0)",
+  law<B>(
+      r, {Capability::multiply, Capability::to_matrix}, "concat.matrix_homomorphism", "to_matrix(q1 * q0) = to_matrix(q1) * to_matrix(q0)",
       "24 eps per entry: the matrix entries carry 4 eps each, the 3-term matrix product triples that, plus the "
       "quaternion product's 4 eps doubled by the quadratic map",
       "multiply, to_matrix", "multiply, to_matrix", [](auto tag) {
@@ -164,8 +164,8 @@ void add_quaternion_laws(Registry& r) {
       });
 
   // ---- what a rotation preserves (slides 38-39) ----
-  law<HasRotate<B>, B>(
-      r, "rotate.preserves_length", "|rotate(q, p)| = |p|",
+  law<B>(
+      r, {Capability::rotate}, "rotate.preserves_length", "|rotate(q, p)| = |p|",
       "16 eps relative: the rotation's 8 eps plus up to 4 eps of scaling from |q|^2 = 1 +- 2 eps, and the "
       "norm's own rounding",
       "rotate", "rotate", [](auto tag) {
@@ -175,8 +175,8 @@ void add_quaternion_laws(Registry& r) {
         tag_rotation(q);
         OC_ASSERT(scalars_close(orient::norm(bk.rotate(q, p)), orient::norm(p), ulps<T>(16), orient::norm(p)));
       });
-  law<HasRotate<B>, B>(
-      r, "rotate.preserves_dot", "rotate(q, a) . rotate(q, b) = a . b",
+  law<B>(
+      r, {Capability::rotate}, "rotate.preserves_dot", "rotate(q, a) . rotate(q, b) = a . b",
       "40 eps relative to |a||b|: two rotations (8 eps each of their vector), scaling 4 eps each, and the dot "
       "product's 3 roundings",
       "rotate", "rotate", [](auto tag) {
@@ -187,8 +187,8 @@ void add_quaternion_laws(Registry& r) {
         OC_ASSERT(scalars_close(orient::dot(bk.rotate(q, a), bk.rotate(q, b)), orient::dot(a, b), ulps<T>(40),
                                 T(orient::norm(a) * orient::norm(b))));
       });
-  law<HasRotate<B>, B>(
-      r, "rotate.preserves_handedness", "rotate(q, a x b) = rotate(q, a) x rotate(q, b): a rotation is not a reflection",
+  law<B>(
+      r, {Capability::rotate}, "rotate.preserves_handedness", "rotate(q, a x b) = rotate(q, a) x rotate(q, b): a rotation is not a reflection",
       "48 eps relative to |a||b|: three rotations and two cross products", "rotate", "rotate", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> q = *gen::rotation<T>().as("q");
@@ -197,8 +197,8 @@ void add_quaternion_laws(Registry& r) {
         OC_ASSERT(vectors_close(bk.rotate(q, orient::cross(a, b)), orient::cross(bk.rotate(q, a), bk.rotate(q, b)),
                                 ulps<T>(48), T(orient::norm(a) * orient::norm(b))));
       });
-  law<HasRotate<B> && HasMultiply<B> && HasConjugate<B>, B>(
-      r, "rotate.sandwich_equals_closed_form",
+  law<B>(
+      r, {Capability::rotate, Capability::multiply, Capability::conjugate}, "rotate.sandwich_equals_closed_form",
       "rotate(q, p) = q * (0, p) * conjugate(q) for unit q: the library's vector rotation agrees with the "
       "sandwich product built from its own multiply",
       "48 eps relative to |p|: two quaternion products on values of size |p| (4 eps each, twice) against the "
@@ -211,8 +211,8 @@ void add_quaternion_laws(Registry& r) {
         const Quat<T> s = bk.multiply(bk.multiply(q, Quat<T>::from_parts(T(0), p)), bk.conjugate(q));
         OC_ASSERT(vectors_close(bk.rotate(q, p), s.vec(), ulps<T>(48), orient::norm(p)));
       });
-  law<HasToMatrix<B>, B>(
-      r, "matrix.of_quat_is_orthonormal", "to_matrix(q) is orthonormal: M^T M = I",
+  law<B>(
+      r, {Capability::to_matrix}, "matrix.of_quat_is_orthonormal", "to_matrix(q) is orthonormal: M^T M = I",
       "16 eps per entry of M^T M - I: entries of M carry 4 eps, each entry of M^T M sums three products",
       "to_matrix", "to_matrix", [](auto tag) {
         OC_BACKEND(tag);
@@ -221,16 +221,16 @@ void add_quaternion_laws(Registry& r) {
         const T err = orient::orthogonality_error(bk.to_matrix(q));
         RC_ASSERT(err <= ulps<T>(16));
       });
-  law<HasToMatrix<B>, B>(
-      r, "matrix.of_quat_has_determinant_one", "det(to_matrix(q)) = +1: a rotation, not a reflection",
+  law<B>(
+      r, {Capability::to_matrix}, "matrix.of_quat_has_determinant_one", "det(to_matrix(q)) = +1: a rotation, not a reflection",
       "24 eps: the triple product of columns with 4 eps entry errors", "to_matrix", "to_matrix", [](auto tag) {
         OC_BACKEND(tag);
         const Quat<T> q = *gen::rotation<T>().as("q");
         tag_rotation(q);
         OC_ASSERT(scalars_close(orient::determinant(bk.to_matrix(q)), T(1), ulps<T>(24), T(1)));
       });
-  law<HasToMatrix<B> && HasRotate<B>, B>(
-      r, "matrix.apply_equals_rotate", "to_matrix(q) * p = rotate(q, p)",
+  law<B>(
+      r, {Capability::to_matrix, Capability::rotate}, "matrix.apply_equals_rotate", "to_matrix(q) * p = rotate(q, p)",
       "24 eps relative to |p|: a 3-term row product of 4 eps entries against the closed form's 8 eps",
       "to_matrix, rotate", "to_matrix, rotate", [](auto tag) {
         OC_BACKEND(tag);
@@ -241,8 +241,8 @@ void add_quaternion_laws(Registry& r) {
       });
 
   // ---- the seed's warning on scale (slide 50) ----
-  law<HasRotate<B>, B>(
-      r, "scale.half_quaternion_is_not_half_rotation",
+  law<B>(
+      r, {Capability::rotate}, "scale.half_quaternion_is_not_half_rotation",
       "rotate(0.5 q, p) is not the rotation of p by half of q's angle: the closed form assumes a unit "
       "quaternion, and scaling q does not scale its angle",
       "a separation, not a closeness: for angle(q) >= 0.1 the two results differ by at least "

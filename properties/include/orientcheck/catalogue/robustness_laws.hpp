@@ -191,8 +191,8 @@ void add_robustness_laws(Registry& r) {
   using R = rd::Ref<T>;
 
   // ---- near-unit quaternions ----------------------------------------------------------------
-  law<HasRotate<B>, B>(
-      r, "robust.rotate",
+  law<B>(
+      r, {Capability::rotate}, "robust.rotate",
       "rotate(q, p) for a quaternion of norm 1 + d (|d| from eps to 1e-6, either sign) is the rotation of p "
       "by normalized(q), to first order in d",
       "8 eps + 5 |d| relative to |p|: the closed form's rounding (8 eps, quaternion_laws.hpp) against the "
@@ -200,7 +200,7 @@ void add_robustness_laws(Registry& r) {
       "R p + (|q|^2 - 1)(R p - p), off by (4|d| + 2d^2)|p| <= 5|d||p| (a conjugate sandwich: 2|d||p|)",
       "rotate", "rotate", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         const Vec3<T> p = *gen::vector<T>().as("p");
         tag_rotation(u);
@@ -211,15 +211,15 @@ void add_robustness_laws(Registry& r) {
         const R tol = rd::allowance<T>(8, 5, delta);
         OC_ASSERT(vectors_close(lift(got), want, tol, orient::norm(lift(p))));
       });
-  law<HasToMatrix<B>, B>(
-      r, "robust.to_matrix",
+  law<B>(
+      r, {Capability::to_matrix}, "robust.to_matrix",
       "to_matrix(q) for a quaternion of norm 1 + d is the matrix of normalized(q), to first order in d",
       "4 eps + 5 |d| per entry: the entries' rounding (4 eps, matrix_laws.hpp); the unit formula "
       "1 - 2(y^2 + z^2), 2(xy - wz), ... is I + |q|^2 (R - I), off by (|q|^2 - 1)|R - I|_ij <= 4|d| + 2d^2 "
       "(the form w^2 + x^2 - y^2 - z^2 is |q|^2 R, off by 2|d|)",
       "to_matrix", "to_matrix", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         tag_rotation(u);
         const auto [q, delta] = rd::near_unit(u, "d");
@@ -227,8 +227,8 @@ void add_robustness_laws(Registry& r) {
         const Mat3<R> want = orient::matrix_from_quat(orient::normalized(lift(q)));
         OC_ASSERT(matrices_close(lift(bk.to_matrix(q)), want, rd::allowance<T>(4, 5, delta)));
       });
-  law<HasToAxisAngle<B>, B>(
-      r, "robust.to_axis_angle",
+  law<B>(
+      r, {Capability::to_axis_angle}, "robust.to_axis_angle",
       "to_axis_angle(q) for a quaternion of norm 1 + d is the axis-angle of normalized(q), to first order in "
       "d: (axis, angle) is that rotation and the axis is unit (not checked when the angle is 0)",
       "24 eps + 5 |d| (radians) for the rotation: to_axis_angle's rounding (angle 4 eps relative, up to "
@@ -239,7 +239,7 @@ void add_robustness_laws(Registry& r) {
       "whole angle, up to 2 sqrt(2|d|): fails",
       "to_axis_angle", "to_axis_angle", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         tag_rotation(u);
         const auto [q, delta] = rd::near_unit(u, "d");
@@ -255,8 +255,8 @@ void add_robustness_laws(Registry& r) {
                              "axis " + exact(got.axis) + ", angle " + exact(got.angle));
         if (got.angle != T(0)) rd::require_norm<T>(axis_norm, R(1), rd::allowance<T>(4, 5, delta), "axis");
       });
-  law<HasToRotationVector<B>, B>(
-      r, "robust.to_rotation_vector",
+  law<B>(
+      r, {Capability::to_rotation_vector}, "robust.to_rotation_vector",
       "to_rotation_vector(q) for a quaternion of norm 1 + d is a rotation vector of normalized(q), to first "
       "order in d (compared as the rotation it stands for: its length is the angle)",
       "32 eps + 5 |d| (radians): the vector's rounding (8 eps relative of a length <= pi, axis_angle_laws.hpp); "
@@ -264,7 +264,7 @@ void add_robustness_laws(Registry& r) {
       "v/|v| is exact)",
       "to_rotation_vector", "to_rotation_vector", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const Quat<T> u = *gen::rotation<T>().as("u (q = (1 + d) u)");
         tag_rotation(u);
         const auto [q, delta] = rd::near_unit(u, "d");
@@ -274,8 +274,8 @@ void add_robustness_laws(Registry& r) {
         rd::require_rotation(orient::quat_from_rotation_vector(lift(got)), orient::normalized(lift(q)),
                              rd::allowance<T>(32, 5, delta), "rotation vector " + exact(got));
       });
-  law<HasMultiply<B>, B>(
-      r, "robust.multiply",
+  law<B>(
+      r, {Capability::multiply}, "robust.multiply",
       "q1 * q0 for quaternions of norms 1 + d1 and 1 + d0 is the rotation of normalized(q1) normalized(q0), and "
       "its norm is |q1| |q0| (or 1, for a multiply that renormalizes): deviations add, they are not amplified",
       "16 eps (radians) for the rotation and no |d| term: the product is bilinear, so the scales factor out "
@@ -283,7 +283,7 @@ void add_robustness_laws(Registry& r) {
       "(1 + d0)(1 + d1) - 1 exactly, plus the product's rounding",
       "multiply", "multiply", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const auto [u0, u1] = *gen::rotation_pair<T>().as("rotations (u0, u1); q_i = (1 + d_i) u_i");
         tag_pair(u0, u1);
         const auto [q0, d0] = rd::near_unit(u0, "d0");
@@ -297,11 +297,12 @@ void add_robustness_laws(Registry& r) {
       });
 
   // ---- Euler angles, one property per convention ----------------------------------------------
-  if constexpr (!HasEuler<B>) {
+  if (!has<B>(r, Capability::euler_conventions)) {
     r.not_applicable("robust.euler_from_quat", "Euler from_quat of a near-unit quaternion, per convention", "-",
                      "backend has no euler_conventions");
   } else {
-    const std::vector<EulerConvention<T>> conventions = backend_with<B>(nullptr).euler_conventions();
+    const std::vector<EulerConvention<T>> conventions = backend_at<B>(r).euler_conventions();
+    const auto tbl = table_ptr<B>(r);
     std::map<std::string, int> seen;
     bool any = false;
     for (std::size_t ci = 0; ci < conventions.size(); ++ci) {
@@ -321,9 +322,9 @@ void add_robustness_laws(Registry& r) {
             "I + |q|^2 (R - I), whose entries are within 4|d| of R's, moves each of its three atan2 pairs by "
             "<= sqrt(2) 4|d|, so the reproduced rotation by <= 17|d| (observed 5.7|d|). An asin of a lock entry "
             "pushed past 1 and clamped is off by up to 2 sqrt(|d|): fails",
-            functions, [ci, s, label](Trace* rec) {
+            functions, [ci, s, label, tbl](Trace* rec) {
               // The convention of the backend the runner gives (recording), by index.
-              const auto from_quat = backend_with<B>(rec).euler_conventions()[ci].from_quat;
+              const auto from_quat = B(tbl.get(), rec).euler_conventions()[ci].from_quat;
               const Quat<T> u = euler_detail::draw_rotation_for<T>(s, "u");
               const auto [q, delta] = rd::near_unit(u, "d");
               rd::tag_deviation<T>("deviation", delta);
@@ -341,11 +342,12 @@ void add_robustness_laws(Registry& r) {
   }
 
   // ---- interpolation, one property per method -------------------------------------------------
-  if constexpr (!HasInterpolators<B>) {
+  if (!has<B>(r, Capability::interpolators)) {
     r.not_applicable("robust.interpolate", "interpolation of near-unit quaternions, per method", "-",
                      "backend has no interpolators");
   } else {
-    const std::vector<Interpolator<T>> methods = backend_with<B>(nullptr).interpolators();
+    const std::vector<Interpolator<T>> methods = backend_at<B>(r).interpolators();
+    const auto tbl = table_ptr<B>(r);
     for (std::size_t mi = 0; mi < methods.size(); ++mi) {
       const Interpolator<T>& m = methods[mi];
       const InterpolatorTraits tr = m.traits;
@@ -360,8 +362,8 @@ void add_robustness_laws(Registry& r) {
             "4 = twice that sum. On the long arc (no shortest path, p . q < 0) times 2/sin(alpha), as interp.in_plane; "
             "exact antipodes are not asserted. Where p . q is within 8 eps of 0 either arc is shortest: f toward q and "
             "toward -q are both accepted (through q moved by 16 eps along +p and -p, 64 eps more)",
-            m.functions, [mi, tr](Trace* rec) {
-              const auto fn = method_fn<B>(rec, mi);
+            m.functions, [mi, tr, tbl](Trace* rec) {
+              const auto fn = method_fn<B>(tbl, rec, mi);
               const auto [pu, qu] = *gen::rotation_pair<T>().as("keys (p, q); p' = (1 + dp) p, q' = (1 + dq) q");
               const T t = gen::draw(gen::unit_real<T>(), "t");
               tag_pair(pu, qu);
@@ -405,8 +407,8 @@ void add_robustness_laws(Registry& r) {
   }
 
   // ---- near-orthonormal matrices --------------------------------------------------------------
-  law<HasFromMatrix<B>, B>(
-      r, "robust.from_matrix",
+  law<B>(
+      r, {Capability::from_matrix}, "robust.from_matrix",
       "from_matrix(M) for a rotation matrix perturbed entry-wise by up to 1e-6 (not orthogonal) is the "
       "quaternion of its nearest rotation N (orient::nearest_rotation), to first order in d = max|M - N|, and "
       "unit to first order in d",
@@ -416,7 +418,7 @@ void add_robustness_laws(Registry& r) {
       "by <= 6.3 d (observed 3.2 d) and the norm by <= 3.2 d (observed 1.5 d)",
       "from_matrix", "from_matrix", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const Quat<T> u = *gen::rotation<T>().as("u (R = matrix_from_quat(u))");
         tag_rotation(u);
         const Mat3<T> m = rd::draw_near_orthonormal(u);
@@ -427,8 +429,8 @@ void add_robustness_laws(Registry& r) {
         rd::require_rotation(lift(got), nq, rd::allowance<T>(40, 8, dm), "from_matrix");
         rd::require_norm<T>(orient::norm(lift(got)), R(1), rd::allowance<T>(16, 4, dm), "from_matrix");
       });
-  law<HasOrthonormalize<B>, B>(
-      r, "robust.orthonormalize",
+  law<B>(
+      r, {Capability::orthonormalize}, "robust.orthonormalize",
       "orthonormalize(M) for a rotation matrix perturbed entry-wise by up to 1e-6 is its nearest rotation N to "
       "first order in d = max|M - N| (any repair, Gram-Schmidt included, differs from N only by O(d))",
       "24 eps + 16 d per entry: Gram-Schmidt's rounding on a rotation (24 eps, "
@@ -437,7 +439,7 @@ void add_robustness_laws(Registry& r) {
       "<= 12.1 d (observed 1.6 d)",
       "orthonormalize", "orthonormalize", [](auto tag) {
         using BK = typename decltype(tag)::type;  // T and R are the enclosing function's
-        [[maybe_unused]] const BK bk = backend_with<BK>(tag.recorder);
+        [[maybe_unused]] const BK bk = backend_with<BK>(tag);
         const Quat<T> u = *gen::rotation<T>().as("u (R = matrix_from_quat(u))");
         tag_rotation(u);
         const Mat3<T> m = rd::draw_near_orthonormal(u);

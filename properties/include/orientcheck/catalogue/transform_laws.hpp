@@ -53,8 +53,8 @@ template <class B>
 void add_transform_laws(Registry& r) {
   namespace d = transform_laws_detail;
 
-  law<HasTransforms<B>, B>(
-      r, "transform.compose_then_apply",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.compose_then_apply",
       "apply(compose(a, b), p) = apply(a, apply(b, p)): the composite applies b first, then a",
       "48 eps relative to |t_a| + s_a |t_b| + s_a s_b |p|: the right side is two applications (11 eps of the "
       "floor each, the inner one's error scaled by s_a into the floor), the left side one application by a "
@@ -70,8 +70,8 @@ void add_transform_laws(Registry& r) {
         OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(a, b), p),
                                 bk.transform_apply(a, bk.transform_apply(b, p)), ulps<T>(48), floor));
       });
-  law<HasTransforms<B>, B>(
-      r, "transform.inverse_left", "compose(inverse(a), a) acts as the identity on points",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.inverse_left", "compose(inverse(a), a) acts as the identity on points",
       "48 eps relative to |p| + |t_a|/s_a: inverse(a) has translation -(1/s_a) rotate(r_a^-1, t_a) (11 eps of "
       "|t_a|/s_a), the composite's translation cancels it against the application of inverse(a) to t_a "
       "(11 eps more), and applying the composite to p adds 11 eps of |p| plus the doubled 6 eps of its "
@@ -85,8 +85,8 @@ void add_transform_laws(Registry& r) {
         OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(bk.transform_inverse(a), a), p), p,
                                 ulps<T>(48), floor));
       });
-  law<HasTransforms<B>, B>(
-      r, "transform.inverse_right", "compose(a, inverse(a)) acts as the identity on points",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.inverse_right", "compose(a, inverse(a)) acts as the identity on points",
       "48 eps relative to |p| + |t_a|: the composite's translation s_a rotate(r_a, t_inv) + t_a cancels "
       "exactly in exact arithmetic; t_inv carries 11 eps of |t_a|/s_a, which s_a scales to |t_a|, and the "
       "application 11 eps more; applying the composite to p costs as in inverse_left",
@@ -99,8 +99,8 @@ void add_transform_laws(Registry& r) {
         OC_ASSERT(vectors_close(bk.transform_apply(bk.transform_compose(a, bk.transform_inverse(a)), p), p,
                                 ulps<T>(48), floor));
       });
-  law<HasTransforms<B>, B>(
-      r, "transform.associative",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.associative",
       "compose(compose(a, b), c) and compose(a, compose(b, c)) act identically on points",
       "64 eps relative to |t_a| + s_a |t_b| + s_a s_b |t_c| + s_a s_b s_c |p|: each side is two compositions "
       "(translations by one application each, 11 eps of the floor; rotations renormalized products, 6 eps "
@@ -117,8 +117,8 @@ void add_transform_laws(Registry& r) {
                                 bk.transform_apply(bk.transform_compose(a, bk.transform_compose(b, c)), p),
                                 ulps<T>(64), floor));
       });
-  law<HasTransforms<B>, B>(
-      r, "transform.rotation_and_scale_act_on_translation",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.rotation_and_scale_act_on_translation",
       "compose(a, b).translation = s_a rotate(r_a, t_b) + t_a: a's rotation and scale act on b's translation "
       "(the seed's slide 53; adding the translations, or applying them in the other order, is the classic "
       "mistake)",
@@ -132,8 +132,8 @@ void add_transform_laws(Registry& r) {
         const T floor = T(orient::norm(a.translation) + a.scale * orient::norm(b.translation));
         OC_ASSERT(vectors_close(bk.transform_compose(a, b).translation, want, ulps<T>(24), floor));
       });
-  law<HasTransforms<B>, B>(
-      r, "transform.compose_rotation_and_scale",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.compose_rotation_and_scale",
       "compose(a, b) has rotation r_a r_b (as a rotation) and scale s_a s_b",
       "16 eps (angle) for the rotation: a Hamilton product of unit quaternions (4 eps per component) on each "
       "side and a renormalization, the angle being twice the 4-vector distance; 2 eps relative for the "
@@ -146,8 +146,8 @@ void add_transform_laws(Registry& r) {
         OC_ASSERT(rotations_close(c.rotation, a.rotation * b.rotation, ulps<T>(16)));
         OC_ASSERT(scalars_close(c.scale, T(a.scale * b.scale), ulps<T>(2), T(0)));
       });
-  law<HasTransforms<B>, B>(
-      r, "transform.identity",
+  law<B>(
+      r, {Capability::transform_apply, Capability::transform_compose, Capability::transform_inverse}, "transform.identity",
       "apply(identity, p) = p, and compose(identity, a), compose(a, identity) act on points as a does",
       "2 eps relative to |p| for the identity itself (scaling by 1, rotating by the identity and adding 0 are "
       "exact in any reasonable evaluation); 24 eps relative to s_a |p| + |t_a| for the compositions: the "

@@ -59,8 +59,8 @@ template <class B>
 void add_two_vector_laws(Registry& r) {
   namespace d = two_vector_laws_detail;
 
-  law<HasRotationBetween<B>, B>(
-      r, "two_vectors.maps_direction",
+  law<B>(
+      r, {Capability::rotation_between}, "two_vectors.maps_direction",
       "rotate(rotation_between(a, b), a/|a|) = b/|b|, for independent, nearly parallel, nearly antiparallel, "
       "exactly parallel and exactly antiparallel pairs with lengths over many orders of magnitude",
       "32 eps relative (the result is unit): the inputs' normalizations (2 eps each, in the backend and in "
@@ -75,8 +75,8 @@ void add_two_vector_laws(Registry& r) {
         const Quat<T> q = orient::normalized(bk.rotation_between(a, b));
         OC_ASSERT(vectors_close(orient::rotate(q, orient::normalized(a)), orient::normalized(b), ulps<T>(32), T(1)));
       });
-  law<HasRotationBetween<B>, B>(
-      r, "two_vectors.minimal",
+  law<B>(
+      r, {Capability::rotation_between}, "two_vectors.minimal",
       "rotation_between(a, b) is the minimal rotation: its vector part is orthogonal to a and to b (absolute "
       "dot products of the vector part, of size sin(angle/2), with the unit inputs), and its rotation angle "
       "is the angle between a and b",
@@ -98,8 +98,8 @@ void add_two_vector_laws(Registry& r) {
         if (!(dv <= tol)) RC_FAIL("vector part " + exact(q.vec()) + " . b/|b| = " + exact(dv) + " > " + exact(tol));
         OC_ASSERT(scalars_close(orient::rotation_angle(q), d::direction_angle(a, b), tol, T(1)));
       });
-  law<HasRotationBetween<B>, B>(
-      r, "two_vectors.unit", "rotation_between(a, b) is a unit quaternion",
+  law<B>(
+      r, {Capability::rotation_between}, "two_vectors.unit", "rotation_between(a, b) is a unit quaternion",
       "8 eps relative: a final normalization leaves 2 eps and the norm's evaluation 2 more; a formula that "
       "does not normalize (Melax's (s/2, a x b/s)) has components within 3 eps each when it is accurate, "
       "which Melax's is not near antiparallel (s -> 0 divides the rounding of a x b)",
@@ -109,8 +109,8 @@ void add_two_vector_laws(Registry& r) {
         tag_vector_pair(a, b);
         OC_ASSERT(scalars_close(orient::norm(bk.rotation_between(a, b)), T(1), ulps<T>(8), T(1)));
       });
-  law<HasRotationBetween<B>, B>(
-      r, "two_vectors.antiparallel_defined",
+  law<B>(
+      r, {Capability::rotation_between}, "two_vectors.antiparallel_defined",
       "for exactly antiparallel input (b = -2^k a, exact) rotation_between(a, b) is a 180 degree rotation "
       "about an axis orthogonal to a, so it maps a/|a| to -a/|a| (the answer is not unique: any such axis "
       "will do)",
@@ -132,8 +132,8 @@ void add_two_vector_laws(Registry& r) {
         if (!(du <= tol)) RC_FAIL("axis " + exact(q.vec()) + " . a/|a| = " + exact(du) + " > " + exact(tol));
         OC_ASSERT(vectors_close(orient::rotate(q, u), -u, ulps<T>(16), T(1)));
       });
-  law<HasRotationBetween<B>, B>(
-      r, "two_vectors.parallel_is_identity",
+  law<B>(
+      r, {Capability::rotation_between}, "two_vectors.parallel_is_identity",
       "rotation_between(a, k a) is the identity for k > 0 (k log-uniform in 2^-20 .. 2^20, so k a is rounded "
       "unless k is a power of two)",
       "16 eps (angle): the rounded k a is parallel to a within eps/2, so the exact answer is within eps/2 of "
@@ -149,8 +149,8 @@ void add_two_vector_laws(Registry& r) {
                     "directions exactly equal after rounding");
         OC_ASSERT(rotations_close(bk.rotation_between(a, b), Quat<T>::identity(), ulps<T>(16)));
       });
-  law<HasRotationBetween<B>, B>(
-      r, "two_vectors.scale_invariant",
+  law<B>(
+      r, {Capability::rotation_between}, "two_vectors.scale_invariant",
       "rotation_between(2^j a, 2^k b) = rotation_between(a, b) for integers j, k in [-6, 6]: scaling by a power "
       "of two is exact, so both calls see exactly the same directions, and the result must not depend on the "
       "lengths (an absolute threshold, say for 'parallel', breaks this)",
