@@ -129,6 +129,9 @@ ${skipped_entries}  };
   endforeach()
 endif()
 
+add_test(NAME backend_not_installed_is_skipped COMMAND ${CMAKE_COMMAND} -P ${PROJECT_SOURCE_DIR}/cmake/CheckBackendSkip.cmake)
+set_tests_properties(backend_not_installed_is_skipped PROPERTIES LABELS properties)
+
 # Traced<B>, the evidence of the conformance report: planted defects must be attributed.
 if(ORIENTCHECK_BUILD_CONFORMANCE)
   add_executable(traced_test tests/traced_test.cpp)
