@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +34,39 @@ std::vector<std::string> split_tabs(const std::string& line) {
   }
 }
 
+/// Fill the next 64 KiB of stack below the caller with `pattern` (the frames of the probe called
+/// next reuse it) and make malloc fill fresh and freed blocks with it (glibc's M_PERTURB).
+[[gnu::noinline]] void paint_memory(unsigned char pattern) {
+  volatile unsigned char stack[64 * 1024];
+  for (std::size_t i = 0; i < sizeof stack; ++i) stack[i] = pattern;
+  ::mallopt(M_PERTURB, pattern);
+}
+
+bool same_observations(const BadInputSurveyRow& a, const BadInputSurveyRow& b) {
+  if (a.observations.size() != b.observations.size()) return false;
+  for (std::size_t i = 0; i < a.observations.size(); ++i)
+    if (a.observations[i].outcome != b.observations[i].outcome || a.observations[i].result != b.observations[i].result)
+      return false;
+  return true;
+}
+
+/// The probe, twice, over memory pre-filled with two different byte patterns: a library that
+/// reads uninitialized memory for this input (Eigen's float JacobiSVD of a NaN matrix does) gives
+/// results that change from run to run; the survey reports that instead of one arbitrary result.
+BadInputSurveyRow probe_twice(const std::function<BadInputSurveyRow(std::size_t)>& probe, std::size_t i) {
+  paint_memory(0x00);
+  BadInputSurveyRow first = probe(i);
+  paint_memory(0xA5);
+  const BadInputSurveyRow second = probe(i);
+  ::mallopt(M_PERTURB, 0);
+  if (!same_observations(first, second)) {
+    first.observations.clear();
+    first.failure = "nondeterministic: the result depends on uninitialized memory (two evaluations over memory "
+                    "pre-filled with different bytes disagree)";
+  }
+  return first;
+}
+
 BadInputSurveyRow run_in_child(const std::function<BadInputSurveyRow(std::size_t)>& probe,
                                const std::function<BadInputSurveyRow(std::size_t)>& header, std::size_t i,
                                double timeout_seconds) {
@@ -54,8 +88,8 @@ BadInputSurveyRow run_in_child(const std::function<BadInputSurveyRow(std::size_t
     const rlimit no_core{0, 0};  // a library that crashes here should not leave a core file behind
     ::setrlimit(RLIMIT_CORE, &no_core);
     ::alarm(static_cast<unsigned>(timeout_seconds + 0.5));
-    const BadInputSurveyRow r = probe(i);
-    std::string out = r.function + "\t" + std::to_string(static_cast<int>(r.input)) + "\n";
+    const BadInputSurveyRow r = probe_twice(probe, i);
+    std::string out = r.function + "\t" + std::to_string(static_cast<int>(r.input)) + "\t" + r.failure + "\n";
     for (const BadInputObservation& o : r.observations)
       out += o.input + "\t" + std::to_string(static_cast<int>(o.outcome)) + "\t" + o.result + "\n";
     output_detail::write_all(fds[1], out);
@@ -81,9 +115,10 @@ BadInputSurveyRow run_in_child(const std::function<BadInputSurveyRow(std::size_t
   while (std::getline(lines, line)) {
     const std::vector<std::string> f = split_tabs(line);
     if (first) {
-      if (f.size() == 2) {
+      if (f.size() == 3) {
         row.function = f[0];
         row.input = static_cast<BadInput>(std::stoi(f[1]));
+        row.failure = f[2];
       }
       first = false;
     } else if (f.size() == 3) {

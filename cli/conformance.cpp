@@ -31,6 +31,10 @@
 #include <set>
 #include <sstream>
 
+#include <csignal>
+#include <cstring>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "orientcheck/backend_list.hpp"
@@ -56,11 +60,28 @@ struct Backend {
   std::function<std::size_t()> bad_input_probe_count;  // the bad-input survey (bad_input_survey.hpp)
   std::function<BadInputSurveyRow(std::size_t)> bad_input_probe;
   std::function<BadInputSurveyRow(std::size_t)> bad_input_probe_header;
+  std::vector<std::string> capabilities;  // the capabilities the adapter has (capabilities.hpp)
+  bool has_api_functions = false;         // the adapter inventories the library's rotation functions
+  std::vector<ApiFunction> api_functions;
 };
 
 Backend backend_of(const BackendCatalogue& c, bool baseline) {
   return {c.library, c.version, c.precision, c.library_functions, c.make, baseline, c.declared_conventions,
-          c.declared_bad_input, c.bad_input_probe_count, c.bad_input_probe, c.bad_input_probe_header};
+          c.declared_bad_input, c.bad_input_probe_count, c.bad_input_probe, c.bad_input_probe_header,
+          c.capabilities, c.has_api_functions, c.api_functions};
+}
+
+/// An adapter's inventory: how many public rotation functions it lists and how many it wraps.
+struct Coverage {
+  std::size_t listed = 0, wrapped = 0;
+};
+Coverage coverage_of(const Backend& b) {
+  Coverage c;
+  for (const ApiFunction& f : b.api_functions) {
+    ++c.listed;
+    if (!f.wrapped_by.empty()) ++c.wrapped;
+  }
+  return c;
 }
 
 struct Result {
@@ -76,6 +97,7 @@ struct Result {
   int worst = -1;                      // index into evidence: the call the shrunk case is blamed on
   bool expected_to_fail = false;
   WorstCaseSearch search;              // the failed property searched again (worst_case.hpp)
+  std::string crashed;                 // the law's run killed the process: "signal 6 (Aborted)"
 
   const TraceEntry* worst_entry() const { return worst < 0 ? nullptr : &evidence[static_cast<std::size_t>(worst)]; }
   ErrorKind kind() const { return worst_entry() ? worst_entry()->kind : ErrorKind::agrees; }
@@ -219,6 +241,59 @@ Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams
     }
   }
   return r;
+}
+
+/// A law run can take the process down with it: a library built with assertions aborts on a
+/// precondition (OMPL's SO3StateSpace::interpolate asserts |q| = 1 to 1e-9), another may
+/// segfault. Each third-party property is therefore run first in a child process, exactly as
+/// run_one runs it (same seed and parameters, replay and search included); only if the child
+/// finishes does the parent run it again for its result (the run is deterministic). Returns the
+/// crash ("signal 6 (Aborted)", "hung ...") or empty when the child finished.
+constexpr unsigned crash_isolation_timeout_seconds = 1800;  // far above any one law's run (observed < 60 s at 1000 cases)
+std::string crash_of(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o);
+
+Result crashed_result(const Backend& b, const Property& p, const std::string& crash) {
+  Result r;
+  r.backend = &b;
+  r.property = p.id;
+  r.law = p.law;
+  r.tolerance = p.tolerance;
+  r.expected_to_fail = p.expected_to_fail;
+  r.functions = library_functions_of(p, b);
+  r.status = Status::error;
+  r.crashed = crash;
+  r.message = "the library killed the process while this law ran: " + crash +
+              " (the law ran in a child process, so the run went on; its reproduce command shows the library's own message)";
+  return r;
+}
+
+std::string crash_of(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) return "";  // no isolation possible: run in the parent as before
+  if (pid == 0) {
+    const rlimit no_core{0, 0};  // a library that aborts here should not leave a core file behind
+    ::setrlimit(RLIMIT_CORE, &no_core);
+    ::alarm(crash_isolation_timeout_seconds);
+    // The worst-case search is not repeated here (it would double the run's most expensive
+    // part); it evaluates the law's own generators, whose inputs the first run already had.
+    ConformanceOptions without_search = o;
+    without_search.search_cases = 0;
+    (void)run_one(b, p, params, without_search);
+    ::_exit(0);  // no atexit handlers, no flushing of the parent's buffers
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGALRM) return fmt::format("hung (no result within {} s)", crash_isolation_timeout_seconds);
+    return fmt::format("signal {} ({})", sig, ::strsignal(sig));
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return fmt::format("exited with status {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  return "";
 }
 
 std::string status_name(const Result& r) {
@@ -497,8 +572,26 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
                     {"functions", b.library_functions},
                     {"declared_conventions", conv},
                     {"declared_bad_input", bad}});
+    libs.back()["capabilities"] = b.capabilities;
+    if (b.has_api_functions) {
+      json api = json::array();
+      for (const ApiFunction& f : b.api_functions) {
+        json x{{"function", f.function}, {"header", f.header}};
+        if (!f.wrapped_by.empty()) x["wrapped_by"] = f.wrapped_by;
+        else x["not_wrapped_because"] = f.reason;
+        api.push_back(std::move(x));
+      }
+      const Coverage c = coverage_of(b);
+      libs.back()["api_functions"] = std::move(api);
+      libs.back()["coverage"] = {{"listed", c.listed}, {"wrapped", c.wrapped}};
+    } else {
+      libs.back()["api_functions"] = nullptr;  // the adapter has no inventory
+    }
   }
   j["libraries"] = libs;
+  json skipped = json::array();
+  for (const auto& [lib, why] : skipped_backends()) skipped.push_back({{"library", lib}, {"reason", why}});
+  j["skipped_libraries"] = skipped;
   json rs = json::array();
   for (const Result& r : results) {
     json x;
@@ -507,6 +600,7 @@ json make_json(const ConformanceOptions& o, const std::vector<Backend>& backends
     x["precision"] = r.backend->precision;
     x["property"] = r.property;
     x["status"] = status_name(r);
+    if (!r.crashed.empty()) x["crashed"] = r.crashed;
     x["cases"] = r.cases;
     if (r.status == Status::not_applicable) x["reason"] = r.message;
     if (r.status == Status::fail || r.status == Status::error || r.status == Status::gave_up) {
@@ -660,6 +754,54 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
     s << "| " << b.library << (b.baseline ? " (baseline)" : "") << " | " << b.version << " | " << b.precision << " | "
       << pass << " | " << fail << " | " << na << " | " << err << " |\n";
   }
+  // ---- coverage: per library, the public rotation functions its adapter lists and wraps ----
+  s << "\n## Coverage\n\nFor each library, every public function of its installed headers that takes or returns a rotation "
+       "(quaternion, matrix, Euler or fixed angles, axis–angle, rotation vector, two-vector rotation, interpolation, look-at, "
+       "transform decomposition), as its adapter lists it (`api_functions()` in `properties/backends/<library>.hpp`): "
+       "*wrapped* functions are called by the laws through a capability; the others are listed with the reason no law "
+       "checks them (in `conformance.json`, `libraries[].api_functions`).\n\n"
+       "| library | precisions | wrapped / listed | capabilities | not wrapped (reason) |\n|---|---|---:|---:|---|\n";
+  std::vector<std::string> seen;
+  for (const Backend& b : backends) {
+    if (std::find(seen.begin(), seen.end(), b.library) != seen.end()) continue;
+    seen.push_back(b.library);
+    std::string precisions;
+    for (const Backend& o2 : backends)
+      if (o2.library == b.library) precisions += (precisions.empty() ? "" : ", ") + o2.precision;
+    s << "| " << b.library << (b.baseline ? " (baseline)" : "") << " | " << precisions << " | ";
+    if (!b.has_api_functions) {
+      s << "not inventoried | " << b.capabilities.size() << " | — |\n";
+      continue;
+    }
+    const Coverage c = coverage_of(b);
+    s << c.wrapped << " / " << c.listed << " | " << b.capabilities.size() << " | ";
+    std::string left;
+    for (const ApiFunction& f : b.api_functions)
+      if (f.wrapped_by.empty()) left += (left.empty() ? "" : "; ") + ("`" + md_escape(f.function) + "` (" + md_escape(f.reason) + ")");
+    s << (left.empty() ? "none" : left) << " |\n";
+  }
+  if (const auto skipped = skipped_backends(); !skipped.empty()) {
+    s << "\nNot built (their library was not found when this binary was configured; `scripts/setup` installs them):";
+    for (const auto& [lib, why] : skipped) s << " " << lib << " (" << md_escape(why) << ");";
+    s << "\n";
+  }
+
+  // ---- crashes: laws whose run killed the process (run first in a child process: crash_of) ----
+  if (std::any_of(results.begin(), results.end(), [](const Result& r) { return !r.crashed.empty(); })) {
+    s << "\n## Crashes\n\nLaws whose run killed the process: each third-party law runs first in a child process, so a "
+         "library that aborts (an assertion) or faults is reported here, with the status *error*, and the run goes on. "
+         "A crash is a defect of the library for the law's inputs (the law's generators, named in its text); the "
+         "reproduce command runs the law alone and shows the library's own message.\n\n"
+         "| library | precision | property | library functions | crash | reproduce |\n|---|---|---|---|---|---|\n";
+    for (const Result& r : results) {
+      if (r.crashed.empty()) continue;
+      std::string fns;
+      for (const std::string& f : r.functions) fns += (fns.empty() ? "" : ", ") + ("`" + f + "`");
+      s << "| " << r.backend->library << " | " << r.backend->precision << " | `" << r.property << "` | " << fns << " | "
+        << md_escape(r.crashed) << " | `" << md_escape(reproduce_command(r, o)) << "` |\n";
+    }
+  }
+
   s << "\nFindings per library and section (a finding is one library function in one section, over its laws and "
        "precisions; defects split by the class of their worst input):\n\n"
        "| library | defects, ordinary | defects, near-singular | extreme magnitude | convention notes | convention "
@@ -871,10 +1013,16 @@ int run_conformance(const ConformanceOptions& o) {
   const std::vector<Backend> every = all_backends(o);
   if (o.list) {
     for (const Backend& b : every) std::cout << b.library << " " << b.version << " " << b.precision << "\n";
+    for (const auto& [lib, why] : skipped_backends()) std::cerr << lib << ": not built (" << why << ")\n";
     return 0;
   }
   for (const std::string& l : o.libraries) {
     if (std::none_of(every.begin(), every.end(), [&](const Backend& b) { return b.library == l; })) {
+      for (const auto& [lib, why] : skipped_backends())
+        if (lib == l) {
+          std::cerr << "orientcheck conformance: library '" << l << "' was not built: " << why << "\n";
+          return 2;
+        }
       std::cerr << "orientcheck conformance: unknown library '" << l << "' (see --list)\n";
       return 2;
     }
@@ -885,6 +1033,9 @@ int run_conformance(const ConformanceOptions& o) {
       return 2;
     }
   }
+  if (o.libraries.empty())
+    for (const auto& [lib, why] : skipped_backends())
+      std::cerr << "orientcheck conformance: " << lib << " is not in this run: not built (" << why << ")\n";
   std::vector<Backend> backends;
   for (const Backend& b : every)
     if (selected(o.libraries, b.library) && selected(o.precisions, b.precision)) backends.push_back(b);
@@ -926,7 +1077,9 @@ int run_conformance(const ConformanceOptions& o) {
     for (const Property& p : reg.properties()) {
       if (!selected(o.properties, p.id)) continue;
       ++matched;
-      Result r = run_one(b, p, params, o);
+      const std::string crash = b.baseline || !p.applicable() ? "" : crash_of(b, p, params, o);
+      Result r = crash.empty() ? run_one(b, p, params, o) : crashed_result(b, p, crash);
+      if (!crash.empty()) std::cerr << "CRASH " << test_id(b, p) << ": " << crash << "\n";
       // A known-defective method (orient's slide-46 literal) must fail its known laws.
       if (r.expected_to_fail) r.status = r.status == Status::fail ? Status::pass : Status::fail;
       (r.status == Status::pass ? pass : r.status == Status::not_applicable ? na : fail)++;
