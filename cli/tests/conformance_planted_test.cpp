@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <string>
+
+#include <orient/quat.hpp>
 
 #include "conformance.hpp"
 #include "orientcheck/instantiate_backend.hpp"
@@ -175,3 +179,59 @@ TEST_F(PlantedDefects, CorrectFunctionsProduceNoFinding) {
 }
 
 }  // namespace
+
+// A library that kills the process (an assertion, abort()) must be reported, not end the run:
+// each third-party law runs first in a child process (conformance.cpp, crash_of).
+namespace crashing {
+struct AbortingProduct {
+  using scalar = float;
+  static constexpr std::string_view name = "aborting";
+  static std::string version() { return "1"; }
+  /// Aborts for a left factor with x < 0 (about half the generated rotations): a law of the
+  /// product crashes within its first cases; rotate does not (it is correct).
+  static orientcheck::Quat<float> multiply(const orientcheck::Quat<float>& a, const orientcheck::Quat<float>& b) {
+    if (a.x < 0) std::abort();
+    return a * b;
+  }
+  static orientcheck::Vec3<float> rotate(const orientcheck::Quat<float>& q, const orientcheck::Vec3<float>& p) {
+    return orient::rotate(q, p);
+  }
+  static std::map<std::string, std::string> library_functions() {
+    return {{"multiply", "aborting::multiply"}, {"rotate", "aborting::rotate"}};
+  }
+};
+}  // namespace crashing
+
+TEST(CrashIsolation, ALawThatAbortsIsAnErrorWithItsSignalAndTheRunGoesOn) {
+  orientcheck::cli::ConformanceOptions o;
+  o.libraries = {"aborting"};
+  o.cases = 100;
+  o.search_cases = 0;
+  const auto dir = std::filesystem::temp_directory_path() / ("crashing-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  o.json_path = (dir / "conformance.json").string();
+  o.markdown_path = (dir / "conformance.md").string();
+  o.repro_dir = "-";
+  o.extra_backends.push_back(orientcheck::make_backend_catalogue<crashing::AbortingProduct>());
+  ASSERT_EQ(orientcheck::cli::run_conformance(o), 0);
+  std::ifstream in(o.json_path);
+  const json report = json::parse(in);
+  std::ifstream md_in(o.markdown_path);
+  const std::string md((std::istreambuf_iterator<char>(md_in)), {});
+  std::filesystem::remove_all(dir);
+  int crashed = 0, passed_rotate = 0;
+  for (const json& r : report["results"]) {
+    if (r["library"] != "aborting") continue;
+    const std::string id = r["property"];
+    if (r.contains("crashed")) {
+      ++crashed;
+      EXPECT_EQ(r["status"], "error") << id;
+      EXPECT_NE(r["crashed"].get<std::string>().find("signal 6"), std::string::npos) << r.dump(1);
+      EXPECT_TRUE(id.rfind("concat.", 0) == 0 || id == "robust.multiply") << id;  // only the product's laws
+    }
+    if (id == "rotate.preserves_length" && r["status"] == "pass") ++passed_rotate;
+  }
+  EXPECT_GE(crashed, 3) << "concat.associative, .identity, .commutator all use the aborting product";
+  EXPECT_EQ(passed_rotate, 1) << "the run went on after the crashes";
+  EXPECT_NE(md.find("## Crashes"), std::string::npos);
+}
