@@ -29,10 +29,20 @@
 //    maps element by element to row r, column c (no transposition).
 //  * Angles are radians (matrix3x3.h RotationZ "Rotation angle, in radians"; the Euler
 //    functions feed the angles to std::sin/std::cos directly).
+//  * Transforms: assimp's transform is the 4×4 matrix aiMatrix4x4t, built from (scaling, rotation,
+//    position) by its constructor (matrix4x4.h:94, matrix4x4.inl:107: the columns of
+//    rotation.GetMatrix() times the scaling, the position in the fourth column: p ↦ R·(s p) + t,
+//    orient's apply for a uniform s), applied to a point by operator*(aiMatrix4x4t, aiVector3t)
+//    (vector3.inl:68, the 3×4 part on a column vector), composed by aiMatrix4x4t::operator*
+//    (matrix4x4.h:117, the right operand applied first), inverted by aiMatrix4x4t::Inverse()
+//    (matrix4x4.h:133, the general 4×4 inverse, in place on a copy) and taken back apart by
+//    Decompose(scaling, rotation, position) (matrix4x4.h:150, matrix4x4.inl:369-412: the column
+//    norms, negated for a negative determinant, then the quaternion of the scale-free 3×3).
+//    orient's uniform scale goes in as (s, s, s) and comes back as the decomposed scaling's x (the
+//    three agree to rounding for the uniform scales the laws generate). (This adapter used to leave transforms n/a as decomposing "the
+//    adapter's" work; Decompose is assimp's own function, so they are mapped now.)
 // Capabilities assimp 5.2 lacks, not defined here (their laws are n/a): inverse, rotate_sandwich
-// (see above), rotation vectors, nearest rotation and orthonormalization, the Transform type
-// (aiMatrix4x4t(scaling, rotation, position) has a per-axis scale and no compose/inverse on the
-// decomposed form: the adapter would have to decompose matrices itself), orient's bad-input
+// (see above), rotation vectors, nearest rotation and orthonormalization, orient's bad-input
 // contract.
 #pragma once
 
@@ -102,6 +112,20 @@ aiMatrix4x4t<T> trafo_of(const Quat<T>& q) {
   return aiMatrix4x4t<T>(aiVector3t<T>(T(1), T(1), T(1)), to_ai(q), aiVector3t<T>(T(0), T(0), T(0)));
 }
 
+/// orient's Transform → aiMatrix4x4t(scaling (s, s, s), rotation, position) (matrix4x4.inl:107).
+template <class T>
+aiMatrix4x4t<T> matrix_of(const Transform<T>& a) {
+  return aiMatrix4x4t<T>(aiVector3t<T>(a.scale, a.scale, a.scale), to_ai(a.rotation), to_ai(a.translation));
+}
+/// aiMatrix4x4t::Decompose(scaling, rotation, position) (matrix4x4.inl:401) → orient's Transform;
+/// the uniform scale is the decomposed scaling's x.
+template <class T>
+Transform<T> decomposed(const aiMatrix4x4t<T>& m) {
+  aiVector3t<T> scaling, position;
+  aiQuaterniont<T> rotation;
+  m.Decompose(scaling, rotation, position);
+  return Transform<T>{from_ai(position), from_ai(rotation), scaling.x};
+}
 }  // namespace assimp_detail
 
 template <class T>
@@ -179,8 +203,24 @@ struct AssimpBackend {
     return assimp_detail::from_ai(aiQuaterniont<T>(m));
   }
 
+  // matrix4x4.inl:107 aiMatrix4x4t(scaling, rotation, position), vector3.inl:68 operator*(aiMatrix4x4t, aiVector3t).
+  static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p) {
+    return assimp_detail::from_ai(assimp_detail::matrix_of(a) * assimp_detail::to_ai(p));
+  }
+  // matrix4x4.h:117 operator* (b applied first), then Decompose(scaling, rotation, position).
+  static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b) {
+    return assimp_detail::decomposed(assimp_detail::matrix_of(a) * assimp_detail::matrix_of(b));
+  }
+  // matrix4x4.h:133 Inverse() (in place, on a copy), then Decompose(scaling, rotation, position).
+  static Transform<T> transform_inverse(const Transform<T>& a) {
+    aiMatrix4x4t<T> m = assimp_detail::matrix_of(a);
+    m.Inverse();
+    return assimp_detail::decomposed(m);
+  }
+
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+  static std::vector<ApiFunction> api_functions();
 
   /// The assimp function behind each capability (Euler conventions and interpolators carry their own).
   static std::map<std::string, std::string> library_functions() {
@@ -197,7 +237,10 @@ struct AssimpBackend {
              "aiMatrix4x4t(scaling, aiQuaterniont, position) + "
              "aiMatrix4x4t::Decompose(scaling, axis, angle, position)"},
             {"rotation_between", "aiMatrix3x3t::FromToMatrix + aiQuaterniont(const aiMatrix3x3t&) "
-                                 "(inputs normalized by orient::normalized)"}};
+                                 "(inputs normalized by orient::normalized)"},
+            {"transform_apply", "aiMatrix4x4t(scaling, rotation, position), operator*(aiMatrix4x4t, aiVector3t)"},
+            {"transform_compose", "aiMatrix4x4t::operator*, aiMatrix4x4t::Decompose(scaling, rotation, position)"},
+            {"transform_inverse", "aiMatrix4x4t::Inverse, aiMatrix4x4t::Decompose(scaling, rotation, position)"}};
   }
 
   /// The conventions assimp documents that differ from orient's (backend.hpp, DeclaredConvention):
@@ -288,6 +331,165 @@ std::vector<Interpolator<T>> AssimpBackend<T>::interpolators() {
     return ad::from_ai(r);
   };
   return {m};
+}
+
+// Every public function of assimp's math that takes or returns a rotation (backend.hpp, ApiFunction),
+// read from the installed headers (paths under /usr/include: quaternion.h, matrix3x3.h, matrix4x4.h,
+// vector3.h/.inl, anim.h, and the C API of cimport.h). The C API functions are compiled into
+// libassimp for ai_real = float and each calls the C++ template member named in its entry.
+template <class T>
+std::vector<ApiFunction> AssimpBackend<T>::api_functions() {
+  const std::string q = "assimp/quaternion.h:";
+  const std::string m3 = "assimp/matrix3x3.h:";
+  const std::string m4 = "assimp/matrix4x4.h:";
+  const std::string c = "assimp/cimport.h:";
+  const auto c_api = [](const std::string& of) {
+    return "C API wrapper (compiled into libassimp, float only) of " + of + ": the same template code";
+  };
+  return {
+      {"aiQuaterniont(TReal pw, TReal px, TReal py, TReal pz)", q + "69", "",
+       "the component constructor: the adapter's conversion into assimp, used by every capability"},
+      {"aiQuaterniont(const aiMatrix3x3t<TReal>& pRotMatrix)", q + "73", "from_matrix", ""},
+      {"aiQuaterniont(TReal roty, TReal rotz, TReal rotx)", q + "76", "euler.to_quat[extrinsic xyz]", ""},
+      {"aiQuaterniont(aiVector3t<TReal> axis, TReal angle)", q + "79", "from_axis_angle", ""},
+      {"aiQuaterniont(aiVector3t<TReal> normalized)", q + "82", "",
+       "rebuilds w = sqrt(1 - |v|^2) (0 when negative) from a stored vector part (quaternion.inl:203-215): a "
+       "storage format, no capability"},
+      {"aiQuaterniont::GetMatrix()", q + "85", "to_matrix", ""},
+      {"aiQuaterniont::operator*=(const aiMatrix4x4t<TReal>& mat)", q + "93", "",
+       "*this = mat * (*this) (quaternion.inl:89-91): a 4x4 matrix acting on the quaternion's components, not "
+       "a rotation composition: no capability"},
+      {"aiQuaterniont::Equal(const aiQuaterniont& o, TReal epsilon)", q + "95", "",
+       "componentwise comparison with a tolerance: no capability"},
+      {"aiQuaterniont::Normalize()", q + "100", "normalize", ""},
+      {"aiQuaterniont::Conjugate()", q + "103", "conjugate", ""},
+      {"aiQuaterniont::Rotate(const aiVector3t<TReal>& in)", q + "106", "rotate", ""},
+      {"aiQuaterniont::operator*(const aiQuaterniont& two)", q + "109", "multiply", ""},
+      {"aiQuaterniont::Interpolate(aiQuaterniont& pOut, const aiQuaterniont& pStart, const aiQuaterniont& pEnd, "
+       "TReal pFactor)",
+       q + "119", "interpolate[slerp]", ""},
+      {"aiMatrix3x3t(TReal a1, a2, a3, b1, ..., c3) (nine scalars, row major)", m3 + "78", "",
+       "the element constructor: the adapter's conversion into assimp"},
+      {"aiMatrix3x3t::operator*=(const aiMatrix3x3t& m)", m3 + "87", "",
+       "in-place product; operator* is *this copied and *= m (matrix3x3.inl:99-103): same code as "
+       "matrix_multiply"},
+      {"aiMatrix3x3t::operator*(const aiMatrix3x3t& m)", m3 + "88", "matrix_multiply", ""},
+      {"aiMatrix3x3t::Equal(const aiMatrix3x3t<TReal>& m, TReal epsilon)", m3 + "98", "",
+       "componentwise comparison with a tolerance: no capability"},
+      {"aiMatrix3x3t(const aiMatrix4x4t<TReal>& pMatrix)", m3 + "107", "",
+       "copies the upper 3x3 of a 4x4 (matrix3x3.inl:65): storage, used inside the Euler to_quat"},
+      {"aiMatrix3x3t::Transpose()", m3 + "112", "",
+       "the transpose (the inverse of a rotation matrix): no capability inverts a matrix"},
+      {"aiMatrix3x3t::Inverse()", m3 + "119", "", "general 3x3 inverse: no capability inverts a matrix"},
+      {"aiMatrix3x3t::RotationZ(TReal a, aiMatrix3x3t& out)", m3 + "128", "",
+       "a rotation about z only: a special case of Rotation(a, axis, out), no capability of its own"},
+      {"aiMatrix3x3t::Rotation(TReal a, const aiVector3t<TReal>& axis, aiMatrix3x3t& out)", m3 + "138", "",
+       "the matrix form of the (axis, angle) constructor (the primary, mapped as from_axis_angle); no capability "
+       "takes an axis-angle to a matrix"},
+      {"aiMatrix3x3t::FromToMatrix(const aiVector3t<TReal>& from, const aiVector3t<TReal>& to, aiMatrix3x3t& mtx)",
+       m3 + "157", "rotation_between", ""},
+      {"aiMatrix4x4t(const aiMatrix3x3t<TReal>& m)", m4 + "87", "", "embeds a 3x3 in a 4x4: storage"},
+      {"aiMatrix4x4t(const aiVector3t<TReal>& scaling, const aiQuaterniont<TReal>& rotation, const "
+       "aiVector3t<TReal>& position)",
+       m4 + "94", "transform_apply", ""},
+      {"aiMatrix4x4t::Equal(const aiMatrix4x4t& m, TReal epsilon)", m4 + "113", "",
+       "componentwise comparison with a tolerance: no capability"},
+      {"aiMatrix4x4t::operator*=(const aiMatrix4x4t& m)", m4 + "116", "",
+       "in-place form of operator* (matrix4x4.inl): same code as the product inside transform_compose"},
+      {"aiMatrix4x4t::operator*(const aiMatrix4x4t& m)", m4 + "117", "transform_compose", ""},
+      {"aiMatrix4x4t::Transpose()", m4 + "126", "", "the 4x4 transpose: no capability"},
+      {"aiMatrix4x4t::Inverse()", m4 + "133", "transform_inverse", ""},
+      {"aiMatrix4x4t::Decompose(aiVector3t<TReal>& scaling, aiQuaterniont<TReal>& rotation, aiVector3t<TReal>& "
+       "position)",
+       m4 + "150", "transform_compose", ""},
+      {"aiMatrix4x4t::Decompose(aiVector3t<TReal>& pScaling, aiVector3t<TReal>& pRotation, aiVector3t<TReal>& "
+       "pPosition)",
+       m4 + "161", "euler.from_quat[extrinsic xyz]", ""},
+      {"aiMatrix4x4t::Decompose(aiVector3t<TReal>& pScaling, aiVector3t<TReal>& pRotationAxis, TReal& "
+       "pRotationAngle, aiVector3t<TReal>& pPosition)",
+       m4 + "172", "to_axis_angle", ""},
+      {"aiMatrix4x4t::DecomposeNoScaling(aiQuaterniont<TReal>& rotation, aiVector3t<TReal>& position)", m4 + "181",
+       "",
+       "the quaternion of the upper 3x3 assumed unscaled: aiQuaterniont(aiMatrix3x3t(*this)), the same code as "
+       "from_matrix (matrix4x4.inl)"},
+      {"aiMatrix4x4t::FromEulerAnglesXYZ(TReal x, TReal y, TReal z)", m4 + "190", "euler.to_quat[extrinsic xyz]", ""},
+      {"aiMatrix4x4t::FromEulerAnglesXYZ(const aiVector3t<TReal>& blubb)", m4 + "191", "",
+       "calls FromEulerAnglesXYZ(blubb.x, blubb.y, blubb.z) (matrix4x4.inl)"},
+      {"aiMatrix4x4t::RotationX(TReal a, aiMatrix4x4t& out), RotationY, RotationZ", m4 + "199", "",
+       "rotations about one coordinate axis: special cases of Rotation(a, axis, out), no capability of their own"},
+      {"aiMatrix4x4t::Rotation(TReal a, const aiVector3t<TReal>& axis, aiMatrix4x4t& out)", m4 + "224", "",
+       "the 4x4 twin of aiMatrix3x3t::Rotation (the matrix form of the (axis, angle) constructor)"},
+      {"aiMatrix4x4t::FromToMatrix(const aiVector3t<TReal>& from, const aiVector3t<TReal>& to, aiMatrix4x4t& mtx)",
+       m4 + "253", "",
+       "embeds aiMatrix3x3t::FromToMatrix in a 4x4 (matrix4x4.inl): same code as rotation_between"},
+      {"operator*(const aiMatrix3x3t<TReal>& pMatrix, const aiVector3t<TReal>& pVector)", "assimp/vector3.inl:57",
+       "matrix_apply", ""},
+      {"operator*(const aiMatrix4x4t<TReal>& pMatrix, const aiVector3t<TReal>& pVector)", "assimp/vector3.inl:68",
+       "transform_apply", ""},
+      {"aiVector3t::operator*=(const aiMatrix3x3t<TReal>& mat), operator*=(const aiMatrix4x4t<TReal>& mat)",
+       "assimp/vector3.h:102", "",
+       "*this = mat * (*this) (vector3.inl): the in-place form of the operator* entries"},
+      {"Assimp::Interpolator<aiQuaternion>::operator()(aiQuaternion& out, a, b, ai_real d)", "assimp/anim.h:507", "",
+       "calls aiQuaternion::Interpolate(out, a, b, d) (anim.h:509): same code as interpolate[slerp], in float"},
+      {"aiCreateQuaternionFromMatrix(aiQuaternion* quat, const aiMatrix3x3* mat)", c + "464", "",
+       c_api("aiQuaterniont(const aiMatrix3x3t&)")},
+      {"aiDecomposeMatrix(const aiMatrix4x4* mat, aiVector3D* scaling, aiQuaternion* rotation, aiVector3D* position)",
+       c + "478", "", c_api("aiMatrix4x4t::Decompose(scaling, rotation, position)")},
+      {"aiTransposeMatrix3(aiMatrix3x3* mat), aiTransposeMatrix4(aiMatrix4x4* mat)", c + "495", "",
+       c_api("aiMatrix3x3t/aiMatrix4x4t::Transpose")},
+      {"aiTransformVecByMatrix3(aiVector3D* vec, const aiMatrix3x3* mat)", c + "503", "",
+       c_api("operator*(aiMatrix3x3t, aiVector3t)")},
+      {"aiTransformVecByMatrix4(aiVector3D* vec, const aiMatrix4x4* mat)", c + "512", "",
+       c_api("operator*(aiMatrix4x4t, aiVector3t)")},
+      {"aiMultiplyMatrix4(aiMatrix4x4* dst, const aiMatrix4x4* src)", c + "521", "", c_api("aiMatrix4x4t::operator*=")},
+      {"aiMultiplyMatrix3(aiMatrix3x3* dst, const aiMatrix3x3* src)", c + "530", "", c_api("aiMatrix3x3t::operator*=")},
+      {"aiVector3RotateByQuaternion(aiVector3D* v, const aiQuaternion* q)", c + "835", "",
+       c_api("aiQuaterniont::Rotate")},
+      {"aiMatrix3FromMatrix4(aiMatrix3x3* dst, const aiMatrix4x4* mat)", c + "844", "",
+       c_api("aiMatrix3x3t(const aiMatrix4x4t&)")},
+      {"aiMatrix3FromQuaternion(aiMatrix3x3* mat, const aiQuaternion* q)", c + "853", "",
+       c_api("aiQuaterniont::GetMatrix")},
+      {"aiMatrix3Inverse(aiMatrix3x3* mat)", c + "885", "", c_api("aiMatrix3x3t::Inverse")},
+      {"aiMatrix3RotationZ(aiMatrix3x3* mat, const float angle)", c + "900", "", c_api("aiMatrix3x3t::RotationZ")},
+      {"aiMatrix3FromRotationAroundAxis(aiMatrix3x3* mat, const aiVector3D* axis, const float angle)", c + "910", "",
+       c_api("aiMatrix3x3t::Rotation")},
+      {"aiMatrix3FromTo(aiMatrix3x3* mat, const aiVector3D* from, const aiVector3D* to)", c + "930", "",
+       c_api("aiMatrix3x3t::FromToMatrix")},
+      {"aiMatrix4FromMatrix3(aiMatrix4x4* dst, const aiMatrix3x3* mat)", c + "940", "",
+       c_api("aiMatrix4x4t(const aiMatrix3x3t&)")},
+      {"aiMatrix4FromScalingQuaternionPosition(aiMatrix4x4* mat, scaling, rotation, position)", c + "951", "",
+       c_api("aiMatrix4x4t(scaling, rotation, position)")},
+      {"aiMatrix4Inverse(aiMatrix4x4* mat)", c + "994", "", c_api("aiMatrix4x4t::Inverse")},
+      {"aiMatrix4DecomposeIntoScalingEulerAnglesPosition(mat, scaling, rotation, position)", c + "1023", "",
+       c_api("aiMatrix4x4t::Decompose(scaling, rotation (Euler), position)")},
+      {"aiMatrix4DecomposeIntoScalingAxisAnglePosition(mat, scaling, axis, angle, position)", c + "1040", "",
+       c_api("aiMatrix4x4t::Decompose(scaling, axis, angle, position)")},
+      {"aiMatrix4DecomposeNoScaling(mat, rotation, position)", c + "1055", "",
+       c_api("aiMatrix4x4t::DecomposeNoScaling")},
+      {"aiMatrix4FromEulerAngles(aiMatrix4x4* mat, float x, float y, float z)", c + "1067", "",
+       c_api("aiMatrix4x4t::FromEulerAnglesXYZ")},
+      {"aiMatrix4RotationX(aiMatrix4x4* mat, const float angle), aiMatrix4RotationY, aiMatrix4RotationZ", c + "1076",
+       "", c_api("aiMatrix4x4t::RotationX/Y/Z")},
+      {"aiMatrix4FromRotationAroundAxis(aiMatrix4x4* mat, const aiVector3D* axis, const float angle)", c + "1104", "",
+       c_api("aiMatrix4x4t::Rotation")},
+      {"aiMatrix4FromTo(aiMatrix4x4* mat, const aiVector3D* from, const aiVector3D* to)", c + "1133", "",
+       c_api("aiMatrix4x4t::FromToMatrix")},
+      {"aiQuaternionFromEulerAngles(aiQuaternion* q, float x, float y, float z)", c + "1145", "",
+       c_api("aiQuaterniont(roty, rotz, rotx)")},
+      {"aiQuaternionFromAxisAngle(aiQuaternion* q, const aiVector3D* axis, const float angle)", c + "1155", "",
+       c_api("aiQuaterniont(axis, angle)")},
+      {"aiQuaternionFromNormalizedQuaternion(aiQuaternion* q, const aiVector3D* normalized)", c + "1166", "",
+       c_api("aiQuaterniont(aiVector3t normalized)")},
+      {"aiQuaternionAreEqual(const aiQuaternion* a, const aiQuaternion* b), aiQuaternionAreEqualEpsilon", c + "1177",
+       "", c_api("aiQuaterniont::operator== / Equal")},
+      {"aiQuaternionNormalize(aiQuaternion* q)", c + "1198", "", c_api("aiQuaterniont::Normalize")},
+      {"aiQuaternionConjugate(aiQuaternion* q)", c + "1206", "", c_api("aiQuaterniont::Conjugate")},
+      {"aiQuaternionMultiply(aiQuaternion* dst, const aiQuaternion* q)", c + "1214", "",
+       c_api("aiQuaterniont::operator*")},
+      {"aiQuaternionInterpolate(aiQuaternion* dst, const aiQuaternion* start, const aiQuaternion* end, const float "
+       "factor)",
+       c + "1225", "", c_api("aiQuaterniont::Interpolate")},
+  };
 }
 
 }  // namespace orientcheck::backends

@@ -47,6 +47,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "orientcheck/backend.hpp"
 
@@ -136,6 +137,93 @@ struct BoostQuaternionBackend {
   /// and its inverse 1 / q is a true division (quaternion.hpp:426-437), so no key of backend.hpp
   /// applies.
   static std::vector<DeclaredConvention> declared_conventions() { return {}; }
+
+  static std::vector<ApiFunction> api_functions();
 };
+
+// Every public function of boost/math/quaternion.hpp (Boost 1.74), read from the installed header
+// (path under /usr/include): wrapped by a capability, or listed with the reason no law can check it
+// (backend.hpp, ApiFunction). Boost's quaternion is an algebra type, so most of its functions take a
+// quaternion without being rotation functions; they are listed so that the inventory is complete.
+template <class T>
+std::vector<ApiFunction> BoostQuaternionBackend<T>::api_functions() {
+  return {
+      {"boost::math::quaternion(a, b, c, d)",
+       "boost/math/quaternion.hpp:89", "",
+       "the (a, b, c, d) = (w, x, y, z) constructor: the adapter's conversion into Boost, exercised by every capability"},
+      {"boost::math::quaternion(complex z0, complex z1) / quaternion(const quaternion<X>&) (3 constructors)",
+       "boost/math/quaternion.hpp:104", "",
+       "construction from two complex numbers or another scalar type: no rotation arithmetic"},
+      {"boost::math::quaternion::real / unreal / R_component_1..4 / C_component_1..2 (8 accessors)",
+       "boost/math/quaternion.hpp:155", "",
+       "component accessors: the adapter's conversion out of Boost (R_component_1..4)"},
+      {"boost::math::quaternion::operator*=(quaternion<X>)",
+       "boost/math/quaternion.hpp:401", "",
+       "the Hamilton product that operator*(quaternion, quaternion) calls (quaternion.hpp:538-542): the same code as multiply"},
+      {"boost::math::quaternion::operator/=(quaternion<X>)",
+       "boost/math/quaternion.hpp:426", "",
+       "the right quotient that operator/ calls (quaternion.hpp:577-581): the same code as inverse and rotate_sandwich"},
+      {"boost::math::quaternion::operator*= / operator/=(T or complex) (4 overloads)",
+       "boost/math/quaternion.hpp:389", "",
+       "scaling by a real or complex number: no rotation (operator/(quaternion, T) is part of normalize)"},
+      {"boost::math::quaternion::operator+= / operator-= / operator= (9 overloads)",
+       "boost/math/quaternion.hpp:381", "",
+       "4-vector sums and assignments, no rotation"},
+      {"boost::math::operator*(quaternion, quaternion)",
+       "boost/math/quaternion.hpp:538", "multiply",
+       ""},
+      {"boost::math::operator*(quaternion, T) / operator*(T, quaternion) / complex overloads (4 overloads)",
+       "boost/math/quaternion.hpp:511", "",
+       "scaling by a real or complex number: no rotation"},
+      {"boost::math::operator/(T, quaternion)",
+       "boost/math/quaternion.hpp:554", "inverse",
+       ""},
+      {"boost::math::operator/(quaternion, quaternion)",
+       "boost/math/quaternion.hpp:577", "rotate_sandwich",
+       ""},
+      {"boost::math::operator/(quaternion, T)",
+       "boost/math/quaternion.hpp:548", "normalize",
+       ""},
+      {"boost::math::operator/(quaternion, complex) / operator/(complex, quaternion) (2 overloads)",
+       "boost/math/quaternion.hpp:562", "",
+       "division by or of a complex number: the same operator/= code as inverse, no rotation of its own"},
+      {"boost::math::operator+ / operator- (binary and unary, 12 overloads)",
+       "boost/math/quaternion.hpp:473", "",
+       "4-vector sums and negation, no rotation"},
+      {"boost::math::operator== / operator!= (10 overloads)",
+       "boost/math/quaternion.hpp:638", "",
+       "exact comparison of components, no rotation arithmetic"},
+      {"boost::math::operator>> / operator<< (2 functions)",
+       "boost/math/quaternion.hpp:660", "",
+       "stream input and output, no arithmetic"},
+      {"boost::math::real(q) / unreal(q) (2 functions)",
+       "boost/math/quaternion.hpp:947", "",
+       "the real part and the pure quaternion (0, b, c, d): component access"},
+      {"boost::math::sup(q) / l1(q) (2 functions)",
+       "boost/math/quaternion.hpp:960", "",
+       "the max and l1 norms of the components: no capability of the contract"},
+      {"boost::math::abs(q)",
+       "boost/math/quaternion.hpp:976", "normalize",
+       ""},
+      {"boost::math::norm(q)",
+       "boost/math/quaternion.hpp:1011", "",
+       "the Cayley norm |q|^2 ('not the Euclidean norm', quaternion.hpp:1008-1014): no capability of the contract; normalize uses abs"},
+      {"boost::math::conj(q)",
+       "boost/math/quaternion.hpp:1018", "conjugate",
+       ""},
+      {"boost::math::spherical / semipolar / multipolar / cylindrospherical / cylindrical (5 functions)",
+       "boost/math/quaternion.hpp:1028", "",
+       "a quaternion from 4D polar coordinates (a point of R^4, not a rotation's axis and angle): no capability of the contract"},
+      {"boost::math::exp(q)",
+       "boost/math/quaternion.hpp:1134", "from_rotation_vector",
+       ""},
+      {"boost::math::cos / sin / tan / cosh / sinh / tanh(q) (6 functions)",
+       "boost/math/quaternion.hpp:1154", "",
+       "transcendental functions of a quaternion (not rotations): no capability of the contract"},
+      {"boost::math::pow(q, int n)",
+       "boost/math/quaternion.hpp:1220", "",
+       "the integer power q^n by repeated squaring (the rotation by n times the angle for a unit q): no capability of the contract"}
+  };
+}
 
 }  // namespace orientcheck::backends

@@ -60,7 +60,17 @@
 //    are the consistent pair (getAngleShortestPath, [0, π], would need the axis flipped for w < 0,
 //    which Bullet does not offer).
 //  * Angles are radians (btQuaternion.h:88 "(Radians)").
-// Not mapped: rotation vectors (Bullet has no quaternion exp/log), orthonormalize (no Gram–Schmidt
+//  * Rotation vector: Bullet has no quaternion exp/log, but btTransformUtil::calculateVelocityQuaternion
+//    (btTransformUtil.h:84-98, inline) returns the angular velocity that turns orn0 into orn1 in
+//    timeStep: angVel = axis·angle/timeStep from calculateDiffAxisAngleQuaternion (btTransformUtil.h:
+//    100-113: orn1 := orn0.nearest(orn1a), i.e. the hemisphere of orn0, dorn = orn1·orn0⁻¹, angle =
+//    dorn.getAngle() = 2 acos(w), axis = dorn's vector part normalized, (1, 0, 0) below ε²), or 0 when
+//    orn0 == orn1 exactly. With orn0 = identity and timeStep = 1 that is the logarithm map, the rotation
+//    vector of q with length in [0, π]: mapped as to_rotation_vector. Its inverse direction,
+//    integrateTransform (btTransformUtil.h:32-81, the exponential map of a time step), clamps the angle
+//    to ANGULAR_MOTION_THRESHOLD = π/4 (btTransformUtil.h:19, 52-56: "limit the angular motion"), so it
+//    is a physics integrator, not from_rotation_vector (listed in api_functions()).
+// Not mapped: from_rotation_vector (see above), orthonormalize (no Gram–Schmidt
 // of a btMatrix3x3; btModifiedGramSchmidt.h is for btReducedVector), transforms (btTransform has
 // no scale; orient::Transform has a uniform scale), the angle functions (angle, angleShortestPath,
 // getAngleShortestPath: no capability of the contract), nearest_rotation in float (see above), and
@@ -75,13 +85,16 @@
 #include <LinearMath/btPolarDecomposition.h>
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btScalar.h>
+#include <LinearMath/btTransform.h>
+#include <LinearMath/btTransformUtil.h>
 #include <LinearMath/btVector3.h>
 #else
 #if defined(BT_SCALAR_H)
 #error "float Bullet: include backends/bullet.hpp before any Bullet header (it isolates them in an unnamed namespace)"
 #endif
 // Everything LinearMath/{btScalar,btMinMax,btAlignedAllocator,btVector3,btQuadWord,btQuaternion,
-// btMatrix3x3}.h include on Linux x86-64 (no SSE/NEON branch is active there, btScalar.h:212-300).
+// btMatrix3x3,btTransform,btTransformUtil}.h include on Linux x86-64 (no SSE/NEON branch is active
+// there, btScalar.h:212-300).
 #include <assert.h>
 #include <float.h>
 #include <math.h>
@@ -93,6 +106,8 @@ namespace {  // NOLINT(google-build-namespaces, cert-dcl59-cpp): internal linkag
 #include <LinearMath/btQuadWord.h>
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btMatrix3x3.h>
+#include <LinearMath/btTransform.h>
+#include <LinearMath/btTransformUtil.h>
 }  // namespace
 #endif
 
@@ -228,6 +243,16 @@ struct BulletBackend {
     btVector3 v0 = bullet_detail::to_bt(a), v1 = bullet_detail::to_bt(b);
     return bullet_detail::from_bt<T>(shortestArcQuatNormalize2(v0, v1));
   }
+  // btTransformUtil.h:84 calculateVelocityQuaternion(pos0, pos1, orn0 = identity, orn1 = q, timeStep = 1,
+  // linVel, angVel): angVel = axis·angle of q.nearest-to-identity (the header comment); the positions are
+  // zero and linVel is dropped.
+  static Vec3<T> to_rotation_vector(const Quat<T>& q) {
+    const btVector3 zero(T(0), T(0), T(0));
+    btVector3 lin_vel, ang_vel;
+    btTransformUtil::calculateVelocityQuaternion(zero, zero, btQuaternion::getIdentity(), bullet_detail::to_bt(q), T(1),
+                                                 lin_vel, ang_vel);
+    return bullet_detail::from_bt<T>(ang_vel);
+  }
 #if defined(BT_USE_DOUBLE_PRECISION)
   // btPolarDecomposition.h: polarDecompose(a, u, h), out of line in libLinearMath-float64: A = U H
   // with U orthogonal (the nearest orthogonal matrix in Frobenius norm, a rotation when det A > 0)
@@ -243,6 +268,7 @@ struct BulletBackend {
 
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+  static std::vector<ApiFunction> api_functions();
 
   /// The Bullet function behind each capability (Euler conventions and interpolators carry their own).
   static std::map<std::string, std::string> library_functions() {
@@ -257,7 +283,10 @@ struct BulletBackend {
             {"from_axis_angle", "btQuaternion(const btVector3& axis, const btScalar& angle)"},
             {"to_axis_angle", "btQuaternion::getAngle(), btQuaternion::getAxis()"},
             {"rotation_between",
-             "shortestArcQuatNormalize2(btVector3&, btVector3&) (normalizes, then shortestArcQuat)"}};
+             "shortestArcQuatNormalize2(btVector3&, btVector3&) (normalizes, then shortestArcQuat)"},
+            {"to_rotation_vector",
+             "btTransformUtil::calculateVelocityQuaternion(0, 0, identity, q, 1, linVel, angVel) (angVel = "
+             "axis * angle of calculateDiffAxisAngleQuaternion)"}};
 #if defined(BT_USE_DOUBLE_PRECISION)
     f["nearest_rotation"] = "polarDecompose(const btMatrix3x3&, btMatrix3x3& u, btMatrix3x3& h) (u)";
 #endif
@@ -394,6 +423,171 @@ std::vector<Interpolator<T>> BulletBackend<T>::interpolators() {
     return bd::from_bt<T>(bd::to_bt(p).slerp(bd::to_bt(q), t));
   };
   return {m};
+}
+
+// Every public LinearMath function that takes or returns a rotation (backend.hpp, ApiFunction), read
+// from the installed headers (paths under /usr/include; grep of btQuaternion.h, btMatrix3x3.h,
+// btTransform.h, btTransformUtil.h, btPolarDecomposition.h, btVector3.h). Serialization, the SIMD
+// constructors and the plain accessors (x(), getRow(), ...) are storage, not rotation functions, and
+// are not listed; the btMatrix3x3/btTransform members that never touch the rotation part (setOrigin,
+// scaled, absolute, cofac, ...) neither.
+template <class T>
+std::vector<ApiFunction> BulletBackend<T>::api_functions() {
+  const std::string q = "bullet/LinearMath/btQuaternion.h:";
+  const std::string m = "bullet/LinearMath/btMatrix3x3.h:";
+  const std::string tr = "bullet/LinearMath/btTransform.h:";
+  const std::string tu = "bullet/LinearMath/btTransformUtil.h:";
+  const std::string pd = "bullet/LinearMath/btPolarDecomposition.h:";
+  const std::string no_scale =
+      "btTransform is a rigid transform without scale; orient::Transform's uniform scale, which the transform "
+      "laws generate, has no counterpart (transform laws n/a)";
+  std::vector<ApiFunction> v{
+      {"btQuaternion(const btScalar& x, y, z, w)", q + "82", "",
+       "the component constructor: the adapter's conversion into Bullet, used by every capability"},
+      {"btQuaternion(const btVector3& axis, const btScalar& angle)", q + "89", "from_axis_angle", ""},
+      {"btQuaternion(const btScalar& yaw, pitch, roll)", q + "97", "",
+       "calls setEuler(yaw, pitch, roll) (btQuaternion.h:99-100; BT_EULER_DEFAULT_ZYX is not defined): same "
+       "code as euler.to_quat[intrinsic yxz]"},
+      {"btQuaternion::setRotation(const btVector3& axis, const btScalar& angle)", q + "108", "",
+       "what the (axis, angle) constructor calls (btQuaternion.h:91): same code as from_axis_angle"},
+      {"btQuaternion::setEuler(yaw, pitch, roll)", q + "120", "euler.to_quat[intrinsic yxz]", ""},
+      {"btQuaternion::setEulerZYX(yawZ, pitchY, rollX)", q + "140", "euler.to_quat[intrinsic zyx]", ""},
+      {"btQuaternion::getEulerZYX(yawZ, pitchY, rollX)", q + "161", "euler.from_quat[intrinsic zyx]", ""},
+      {"btQuaternion::operator+=, operator-=, operator+, operator-, operator*(btScalar), operator/(btScalar)",
+       q + "200", "", "linear quaternion arithmetic, not a rotation operation: no capability"},
+      {"btQuaternion::operator*=(const btQuaternion&)", q + "254", "",
+       "in-place twin of operator*(q1, q2) with the same Hamilton formula (btQuaternion.h:254-336); the free "
+       "operator* is the one mapped as multiply"},
+      {"btQuaternion::dot(const btQuaternion&)", q + "337", "",
+       "4D dot product (used inside slerp and nearest); no capability"},
+      {"btQuaternion::length(), length2()", q + "364", "",
+       "the norm; no capability (normalize is mapped to normalized())"},
+      {"btQuaternion::safeNormalize()", q + "374", "",
+       "in-place normalize() only when length2() > SIMD_EPSILON (btQuaternion.h:376-380), else unchanged: "
+       "a guarded twin of normalized(), which is the primary (the contract has one normalize slot)"},
+      {"btQuaternion::normalize()", q + "385", "",
+       "the in-place form of normalized() (which is *this / length()), same arithmetic"},
+      {"btQuaternion::normalized()", q + "442", "normalize", ""},
+      {"btQuaternion::angle(const btQuaternion&)", q + "448", "",
+       "half the 4D angle between two quaternions (acos of the dot): no capability returns an angle between "
+       "rotations"},
+      {"btQuaternion::angleShortestPath(const btQuaternion&)", q + "457", "",
+       "the 4D angle between two quaternions taking the shorter sign: no capability"},
+      {"btQuaternion::getAngle()", q + "468", "to_axis_angle", ""},
+      {"btQuaternion::getAngleShortestPath()", q + "475", "",
+       "angle in [0, pi] without a matching axis (getAxis is not flipped for w < 0): the consistent pair for "
+       "to_axis_angle is getAngle/getAxis"},
+      {"btQuaternion::getAxis()", q + "486", "to_axis_angle", ""},
+      {"btQuaternion::inverse()", q + "497", "inverse", ""},
+      {"btQuaternion::operator-()", q + "540", "", "negation, the same rotation: no capability"},
+      {"btQuaternion::farthest(const btQuaternion&)", q + "552", "",
+       "picks the sign of qd farther from *this (a hemisphere choice, no rotation computed): no capability"},
+      {"btQuaternion::nearest(const btQuaternion&)", q + "563", "",
+       "picks the sign of qd nearer to *this; used inside to_rotation_vector's calculateDiffAxisAngleQuaternion; "
+       "no capability of its own"},
+      {"btQuaternion::slerp(const btQuaternion& q, const btScalar& t)", q + "577", "interpolate[slerp]", ""},
+      {"btQuaternion::getIdentity()", q + "608", "", "a constant (0, 0, 0, 1)"},
+      {"operator*(const btQuaternion& q1, const btQuaternion& q2)", q + "633", "multiply", ""},
+      {"operator*(const btQuaternion& q, const btVector3& w)", q + "721", "",
+       "q * (w, 0), half of quatRotate's sandwich (btQuaternion.h:931): covered by rotate"},
+      {"operator*(const btVector3& w, const btQuaternion& q)", q + "804", "",
+       "(w, 0) * q: the product with a pure quaternion on the left; no capability (quatRotate uses the other "
+       "order)"},
+      {"dot(const btQuaternion&, const btQuaternion&)", q + "888", "", "free form of btQuaternion::dot"},
+      {"length(const btQuaternion&)", q + "895", "", "free form of btQuaternion::length"},
+      {"btAngle(const btQuaternion&, const btQuaternion&)", q + "902", "", "free form of btQuaternion::angle"},
+      {"inverse(const btQuaternion&)", q + "909", "", "free form of btQuaternion::inverse(), same code"},
+      {"slerp(const btQuaternion& q1, const btQuaternion& q2, const btScalar& t)", q + "920", "",
+       "calls q1.slerp(q2, t) (btQuaternion.h:921): same code as interpolate[slerp]"},
+      {"quatRotate(const btQuaternion& rotation, const btVector3& v)", q + "926", "rotate", ""},
+      {"shortestArcQuat(const btVector3& v0, const btVector3& v1)", q + "940", "",
+       "requires normalized inputs (\"make sure v0,v1 are normalized\"); shortestArcQuatNormalize2 normalizes "
+       "and calls it (btQuaternion.h:958-962), and that one is mapped as rotation_between"},
+      {"shortestArcQuatNormalize2(btVector3& v0, btVector3& v1)", q + "959", "rotation_between", ""},
+      {"btMatrix3x3(const btQuaternion& q)", m + "61", "to_matrix", ""},
+      {"btMatrix3x3(const btScalar& xx, xy, xz, yx, ...) (nine scalars, row major)", m + "70", "",
+       "the element constructor: the adapter's conversion into Bullet"},
+      {"btMatrix3x3::operator*=(const btMatrix3x3&)", m + "174", "",
+       "in-place matrix product, the same row-by-column sums as operator*(m1, m2) (mapped as matrix_multiply)"},
+      {"btMatrix3x3::setFromOpenGLSubMatrix(const btScalar*), getOpenGLSubMatrix(btScalar*)", m + "188", "",
+       "column-major storage input/output: no computation"},
+      {"btMatrix3x3::setRotation(const btQuaternion& q)", m + "215", "",
+       "what btMatrix3x3(q) calls (btMatrix3x3.h:61): same code as to_matrix"},
+      {"btMatrix3x3::setEulerYPR(yaw, pitch, roll)", m + "289", "euler.to_quat[intrinsic zyx]", ""},
+      {"btMatrix3x3::setEulerZYX(eulerX, eulerY, eulerZ)", m + "303", "euler.to_quat[extrinsic xyz]", ""},
+      {"btMatrix3x3::getIdentity(), setIdentity()", m + "350", "", "a constant"},
+      {"btMatrix3x3::getRotation(btQuaternion& q)", m + "420", "from_matrix", ""},
+      {"btMatrix3x3::getEulerYPR(yaw, pitch, roll)", m + "526", "euler.from_quat[intrinsic zyx]", ""},
+      {"btMatrix3x3::getEulerZYX(yaw, pitch, roll, solution_number)", m + "553", "euler.from_quat[extrinsic xyz]",
+       ""},
+      {"btMatrix3x3::transpose()", m + "641", "",
+       "the transpose (the inverse of a rotation matrix): no capability inverts a matrix"},
+      {"btMatrix3x3::inverse()", m + "643", "",
+       "general 3x3 inverse by cofactors (btMatrix3x3.h:1093-1103): no capability inverts a matrix"},
+      {"btMatrix3x3::transposeTimes(const btMatrix3x3&), timesTranspose(const btMatrix3x3&)", m + "666", "",
+       "A^T B and A B^T, products with an inverse rotation: no capability"},
+      {"btMatrix3x3::tdotx(const btVector3&), tdoty, tdotz", m + "669", "",
+       "column dot products, the pieces of v * m (operator*(v, m)): no capability of their own"},
+      {"btMatrix3x3::extractRotation(btQuaternion& q, btScalar tolerance, int maxIter)", m + "688", "",
+       "iterative rotation extraction that refines a caller-supplied start quaternion and stops at "
+       "|omega| < 1e-9; second function for nearest_rotation, whose primary is polarDecompose (header comment: "
+       "1e-9 off the polar factor in double, stuck at the start for a half turn from the identity)"},
+      {"btMatrix3x3::diagonalize(btMatrix3x3& rot, btScalar threshold, int maxSteps)", m + "716", "",
+       "Jacobi eigen-decomposition of a SYMMETRIC matrix, rot its eigenvector rotation: no capability"},
+      {"operator*(const btMatrix3x3& m, const btVector3& v)", m + "1215", "matrix_apply", ""},
+      {"operator*(const btVector3& v, const btMatrix3x3& m)", m + "1225", "",
+       "row vector times matrix, v^T m = m^T v: the inverse rotation; the column form is matrix_apply"},
+      {"operator*(const btMatrix3x3& m1, const btMatrix3x3& m2)", m + "1265", "matrix_multiply", ""},
+      {"btMultTransposeLeft(const btMatrix3x3& m1, const btMatrix3x3& m2)", m + "1350", "",
+       "m1^T m2, a product with an inverse rotation: no capability"},
+      {"btTransform(const btQuaternion& q, const btVector3& c)", tr + "43", "", no_scale},
+      {"btTransform(const btMatrix3x3& b, const btVector3& c)", tr + "53", "", no_scale},
+      {"btTransform::mult(const btTransform&, const btTransform&), operator*=(const btTransform&), "
+       "operator*(const btTransform&)",
+       tr + "77", "", no_scale},
+      {"btTransform::operator()(const btVector3&), operator*(const btVector3&)", tr + "91", "",
+       no_scale + "; the rotation part is m_basis * x (btTransform.h:93), matrix_apply's code"},
+      {"btTransform::operator*(const btQuaternion& q)", tr + "103", "",
+       "getRotation() * q (btTransform.h:105): from_matrix then multiply, both mapped"},
+      {"btTransform::getRotation()", tr + "119", "",
+       "m_basis.getRotation(q) (btTransform.h:122): same code as from_matrix"},
+      {"btTransform::setFromOpenGLMatrix(const btScalar*), getOpenGLMatrix(btScalar*)", tr + "128", "",
+       "column-major 4x4 storage input/output: no computation"},
+      {"btTransform::invXform(const btVector3&)", tr + "152", "", no_scale},
+      {"btTransform::setRotation(const btQuaternion& q)", tr + "161", "",
+       "m_basis.setRotation(q) (btTransform.h:163): same code as to_matrix"},
+      {"btTransform::inverse()", tr + "183", "", no_scale},
+      {"btTransform::inverseTimes(const btTransform&)", tr + "192", "", no_scale},
+      {"btTransformUtil::integrateTransform(curTrans, linvel, angvel, timeStep, predictedTransform)", tu + "32", "",
+       "a physics time-step integrator: the exponential map with the angle clamped to "
+       "ANGULAR_MOTION_THRESHOLD = pi/4 (btTransformUtil.h:19, 52-56 \"limit the angular motion\"), so it is "
+       "not from_rotation_vector for |r| > pi/4 by design"},
+      {"btTransformUtil::calculateVelocityQuaternion(pos0, pos1, orn0, orn1, timeStep, linVel, angVel)",
+       tu + "84", "to_rotation_vector", ""},
+      {"btTransformUtil::calculateDiffAxisAngleQuaternion(orn0, orn1a, axis, angle)", tu + "100", "",
+       "what calculateVelocityQuaternion calls (btTransformUtil.h:91): same code as to_rotation_vector"},
+      {"btTransformUtil::calculateVelocity(transform0, transform1, timeStep, linVel, angVel)", tu + "115", "",
+       "the matrix form of calculateVelocityQuaternion: calculateDiffAxisAngle (below), then axis * angle / "
+       "timeStep"},
+      {"btTransformUtil::calculateDiffAxisAngle(transform0, transform1, axis, angle)", tu + "124", "",
+       "the relative rotation of two btTransforms through getRotation, normalize, getAngle and the vector part "
+       "(btTransformUtil.h:126-139): the code of from_matrix and to_axis_angle, composed"},
+      {"btPolarDecomposition::decompose(const btMatrix3x3& a, btMatrix3x3& u, btMatrix3x3& h)", pd + "39", "",
+       "the class behind polarDecompose (btPolarDecomposition.h:67), which constructs it with the default "
+       "tolerance and calls decompose: same code as the polarDecompose entry"},
+      {"btVector3::rotate(const btVector3& wAxis, const btScalar angle)", "bullet/LinearMath/btVector3.h:352", "",
+       "rotates this vector about a unit axis (Rodrigues' formula, btVector3.h:956-990): no capability takes "
+       "(axis, angle, vector)"},
+  };
+#if defined(BT_USE_DOUBLE_PRECISION)
+  v.push_back(
+      {"polarDecompose(const btMatrix3x3& a, btMatrix3x3& u, btMatrix3x3& h)", pd + "67", "nearest_rotation", ""});
+#else
+  v.push_back({"polarDecompose(const btMatrix3x3& a, btMatrix3x3& u, btMatrix3x3& h)", pd + "67", "",
+               "out of line in libLinearMath.so, which the float backend cannot link next to the double one "
+               "(bullet.hpp header comment); mapped as nearest_rotation in double"});
+#endif
+  return v;
 }
 
 }  // namespace orientcheck::backends

@@ -29,11 +29,21 @@
 //    transpose the storage, not the matrix. Note glm_quat_mat3 scales by s = 2/|q| (quat.h:562),
 //    not 2/|q|²: only a unit q gives a rotation matrix (shown by the catalogue, not fixed here).
 //  * Angles are radians (glm_quatv "angle (radians)", quat.h:141; euler.h "in radians", :65).
+//  * Transforms: cglm's affine transforms are mat4 (column-major, column vectors). orient's
+//    Transform (p ↦ s·rotate(r, p) + t) is built with cglm's own builders: glm_translate_make(m,
+//    t) (affine.h:52), glm_quat_rotate(m, q, dest) = m·R(q) (quat.h:818) and glm_scale_uni(m, s)
+//    = m·diag(s, s, s) (affine.h:112), i.e. T·R·S; applied by glm_mat4_mulv3(m, p, 1, dest)
+//    (mat4.h:482), composed by glm_mul (affine-mat.h:51, the affine product, b first), inverted
+//    by glm_mat4_inv (mat4.h:618; glm_inv_tr assumes no scale, affine-mat.h:140-150) and read
+//    back by glm_decompose(m, t, r, s) (affine.h:230: translation column, rotation as the
+//    columns divided by their norms, scale vector) with glm_mat4_quat for the rotation and s[0]
+//    for the scale. (Before issue 14 the transforms were left undefined on the ground that the
+//    adapter would build and decompose the matrices itself; these builders and glm_decompose
+//    are cglm's, so the adapter only converts.)
 // Capabilities cglm 0.8.8 lacks, so not defined here (their laws are n/a): rotation vectors
-// (no quaternion exp/log in quat.h), nearest rotation and orthonormalization, and the Transform
-// type (cglm's affine transforms are bare mat4; representing orient::Transform would need the
-// adapter to build and decompose matrices itself, glm_decompose, i.e. to do the work), and
-// orient's bad-input contract. rotate_sandwich IS defined: cglm has its own product and inverse.
+// (no quaternion exp/log in quat.h), nearest rotation and orthonormalization, matrix
+// interpolation, and orient's bad-input contract. rotate_sandwich IS defined: cglm has its own
+// product and inverse.
 #pragma once
 
 #include <cglm/cglm.h>
@@ -65,6 +75,10 @@ struct CMat3 {
   mat3 m;
 };
 
+struct CMat4 {
+  CGLM_ALIGN_MAT mat4 m;
+};
+
 /// orient (w, x, y, z) → cglm [x, y, z, w] through glm_quat_init(q, x, y, z, w) (quat.h:130).
 inline CVersor to_cglm(const Quat<float>& q) {
   CVersor r;
@@ -86,6 +100,31 @@ inline Mat3<float> from_cglm(const mat3 g) {
   Mat3<float> a;
   for (std::size_t r = 0; r < 3; ++r)
     for (std::size_t c = 0; c < 3; ++c) a.m[r][c] = g[c][r];
+  return a;
+}
+
+/// orient's Transform → the mat4 T·R·S of cglm's builders (see the header comment).
+inline CMat4 to_cglm(const Transform<float>& a) {
+  CMat4 t, r;
+  CVec3 tr = to_cglm(a.translation);
+  CVersor q = to_cglm(a.rotation);
+  glm_translate_make(t.m, tr.v);
+  glm_quat_rotate(t.m, q.v, r.m);
+  glm_scale_uni(r.m, a.scale);
+  return r;
+}
+/// mat4 → orient's Transform by glm_decompose (affine.h:230) and glm_mat4_quat (mat4.h:428).
+inline Transform<float> from_cglm(CMat4 m) {
+  CGLM_ALIGN(16) vec4 t;
+  CMat4 r;
+  CVec3 sc;
+  glm_decompose(m.m, t, r.m, sc.v);
+  CVersor q;
+  glm_mat4_quat(r.m, q.v);
+  Transform<float> a;
+  a.translation = Vec3<float>{t[0], t[1], t[2]};
+  a.rotation = from_cglm(q.v);
+  a.scale = sc.v[0];
   return a;
 }
 
@@ -218,8 +257,27 @@ struct CglmBackend {
     return cglm_detail::from_cglm(r.v);
   }
 
+  // Transforms as cglm mat4 (see the header comment).
+  static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p) {
+    cglm_detail::CMat4 m = cglm_detail::to_cglm(a);
+    cglm_detail::CVec3 v = cglm_detail::to_cglm(p), r;
+    glm_mat4_mulv3(m.m, v.v, 1.0f, r.v);
+    return cglm_detail::from_cglm3(r.v);
+  }
+  static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b) {
+    cglm_detail::CMat4 ma = cglm_detail::to_cglm(a), mb = cglm_detail::to_cglm(b), r;
+    glm_mul(ma.m, mb.m, r.m);
+    return cglm_detail::from_cglm(r);
+  }
+  static Transform<T> transform_inverse(const Transform<T>& a) {
+    cglm_detail::CMat4 m = cglm_detail::to_cglm(a), r;
+    glm_mat4_inv(m.m, r.m);
+    return cglm_detail::from_cglm(r);
+  }
+
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+  static std::vector<ApiFunction> api_functions();
 
   /// The cglm function behind each capability (Euler conventions and interpolators carry their own).
   static std::map<std::string, std::string> library_functions() {
@@ -235,7 +293,10 @@ struct CglmBackend {
             {"matrix_apply", "glm_mat3_mulv"},
             {"from_axis_angle", "glm_quatv(q, angle, axis)"},
             {"to_axis_angle", "glm_quat_axis, glm_quat_angle"},
-            {"rotation_between", "glm_quat_from_vecs (inputs normalized by orient::normalized)"}};
+            {"rotation_between", "glm_quat_from_vecs (inputs normalized by orient::normalized)"},
+            {"transform_apply", "glm_translate_make, glm_quat_rotate, glm_scale_uni, glm_mat4_mulv3"},
+            {"transform_compose", "glm_translate_make, glm_quat_rotate, glm_scale_uni, glm_mul, glm_decompose, glm_mat4_quat"},
+            {"transform_inverse", "glm_translate_make, glm_quat_rotate, glm_scale_uni, glm_mat4_inv, glm_decompose, glm_mat4_quat"}};
   }
 
   /// The conventions cglm documents that differ from orient's (backend.hpp, DeclaredConvention):
@@ -387,6 +448,240 @@ inline std::vector<Interpolator<float>> CglmBackend::interpolators() {
     v.push_back(std::move(m));
   }
   return v;
+}
+
+// Every public rotation function of cglm 0.8.8 (quat.h, euler.h, mat3.h, mat4.h, affine*.h, vec3.h,
+// cam.h; the struct and compiled APIs as one entry each), read from the installed headers (paths
+// under /usr/include): wrapped by a capability, or listed with the reason no law can check it
+// (backend.hpp, ApiFunction).
+inline std::vector<ApiFunction> CglmBackend::api_functions() {
+  return {
+      {"glm_quat_identity",
+       "cglm/quat.h:95", "",
+       "writes the constant identity: no input to check a law on"},
+      {"glm_quat_identity_array",
+       "cglm/quat.h:110", "",
+       "glm_quat_identity over an array"},
+      {"glm_quat_init(q, x, y, z, w)",
+       "cglm/quat.h:130", "",
+       "component initialization [x, y, z, w]: the adapter's conversion into cglm, exercised by every capability"},
+      {"glm_quatv(q, angle, axis)",
+       "cglm/quat.h:146", "from_axis_angle",
+       ""},
+      {"glm_quat(q, angle, x, y, z)",
+       "cglm/quat.h:173", "",
+       "glm_quatv with the axis as three floats (quat.h:173-177): the same code as from_axis_angle"},
+      {"glm_quat_copy",
+       "cglm/quat.h:186", "",
+       "a copy, no computation"},
+      {"glm_quat_from_vecs(a, b, dest)",
+       "cglm/quat.h:199", "rotation_between",
+       ""},
+      {"glm_quat_norm",
+       "cglm/quat.h:228", "",
+       "the 4-vector norm; no capability of the contract (normalize covers its use)"},
+      {"glm_quat_normalize_to",
+       "cglm/quat.h:240", "normalize",
+       ""},
+      {"glm_quat_normalize",
+       "cglm/quat.h:276", "",
+       "in-place glm_quat_normalize_to(q, q) (quat.h:276-278): the same code as normalize"},
+      {"glm_quat_dot",
+       "cglm/quat.h:288", "",
+       "the 4-vector dot product; no capability of the contract"},
+      {"glm_quat_conjugate",
+       "cglm/quat.h:300", "conjugate",
+       ""},
+      {"glm_quat_inv",
+       "cglm/quat.h:313", "inverse",
+       ""},
+      {"glm_quat_add / glm_quat_sub (2 functions)",
+       "cglm/quat.h:328", "",
+       "4-vector sums, no rotation"},
+      {"glm_quat_real / glm_quat_imag (2 functions)",
+       "cglm/quat.h:352", "",
+       "component accessors (q[3], q[0..2]): no computation"},
+      {"glm_quat_imagn",
+       "cglm/quat.h:377", "to_axis_angle",
+       ""},
+      {"glm_quat_imaglen",
+       "cglm/quat.h:388", "to_axis_angle",
+       ""},
+      {"glm_quat_angle",
+       "cglm/quat.h:399", "to_axis_angle",
+       ""},
+      {"glm_quat_axis",
+       "cglm/quat.h:416", "to_axis_angle",
+       ""},
+      {"glm_quat_mul(p, q, dest)",
+       "cglm/quat.h:434", "multiply",
+       ""},
+      {"glm_quat_mat4",
+       "cglm/quat.h:461", "euler.from_quat[intrinsic xyz]",
+       ""},
+      {"glm_quat_mat4t",
+       "cglm/quat.h:508", "",
+       "the transposed glm_quat_mat4, i.e. the matrix of the inverse rotation (quat.h:508-546, its own formula): no capability of the contract returns the inverse's matrix"},
+      {"glm_quat_mat3",
+       "cglm/quat.h:555", "to_matrix",
+       ""},
+      {"glm_quat_mat3t",
+       "cglm/quat.h:594", "",
+       "the transposed glm_quat_mat3 (quat.h:594-627): the inverse rotation's matrix, no capability of the contract"},
+      {"glm_quat_lerp",
+       "cglm/quat.h:636", "interpolate[lerp]",
+       ""},
+      {"glm_quat_lerpc",
+       "cglm/quat.h:651", "interpolate[lerpc]",
+       ""},
+      {"glm_quat_nlerp",
+       "cglm/quat.h:667", "interpolate[nlerp]",
+       ""},
+      {"glm_quat_slerp",
+       "cglm/quat.h:689", "interpolate[slerp]",
+       ""},
+      {"glm_quat_look(eye, ori, dest)",
+       "cglm/quat.h:732", "",
+       "a view matrix from an eye position and an orientation: no capability of the contract (no law for look-at)"},
+      {"glm_quat_for(dir, up, dest)",
+       "cglm/quat.h:750", "",
+       "look-at orientation from a direction and an up vector: no capability of the contract"},
+      {"glm_quat_forp(from, to, up, dest)",
+       "cglm/quat.h:775", "",
+       "glm_quat_for(to - from, up) (quat.h:775-779): look-at, no capability of the contract"},
+      {"glm_quat_rotatev(q, v, dest)",
+       "cglm/quat.h:790", "rotate",
+       ""},
+      {"glm_quat_rotate(m, q, dest)",
+       "cglm/quat.h:818", "transform_apply",
+       ""},
+      {"glm_quat_rotate_at / glm_quat_rotate_atm (2 functions)",
+       "cglm/quat.h:833", "",
+       "rotation of a transform about a pivot (translate, glm_quat_rotate, translate back): no capability takes a pivot"},
+      {"glm_mat3_quat(m, dest)",
+       "cglm/mat3.h:259", "from_matrix",
+       ""},
+      {"glm_mat4_quat(m, dest)",
+       "cglm/mat4.h:428", "euler.to_quat[intrinsic xyz]",
+       ""},
+      {"glm_mat3_mul(m1, m2, dest)",
+       "cglm/mat3.h:150", "matrix_multiply",
+       ""},
+      {"glm_mat3_mulv(m, v, dest)",
+       "cglm/mat3.h:230", "matrix_apply",
+       ""},
+      {"glm_mat3_transpose_to / glm_mat3_transpose (2 functions)",
+       "cglm/mat3.h:184", "",
+       "the transpose of any matrix (a rotation's inverse): no capability of the contract inverts a matrix"},
+      {"glm_mat3_inv",
+       "cglm/mat3.h:341", "",
+       "the general 3x3 inverse (adjugate over determinant): no capability of the contract inverts a matrix"},
+      {"glm_mat4_mul(m1, m2, dest)",
+       "cglm/mat4.h:299", "",
+       "the general 4x4 product: transform_compose wraps glm_mul, cglm's affine product (affine-mat.h:51)"},
+      {"glm_mat4_mulv3(m, v, last, dest)",
+       "cglm/mat4.h:482", "transform_apply",
+       ""},
+      {"glm_mat4_inv(mat, dest)",
+       "cglm/mat4.h:618", "transform_inverse",
+       ""},
+      {"glm_mat4_inv_fast",
+       "cglm/mat4.h:681", "",
+       "glm_mat4_inv with a reciprocal approximation ('You will lose precision, glm_mat4_inv is more accurate', mat4.h:676): transform_inverse wraps the accurate one"},
+      {"glm_mul(m1, m2, dest)",
+       "cglm/affine-mat.h:51", "transform_compose",
+       ""},
+      {"glm_mul_rot(m1, m2, dest)",
+       "cglm/affine-mat.h:109", "transform_apply",
+       ""},
+      {"glm_inv_tr(mat)",
+       "cglm/affine-mat.h:158", "",
+       "the inverse of a rotation + translation matrix (affine-mat.h:140-150, transposes the rotation part): wrong for a scaled transform by design; the contract's transforms carry a scale, so transform_inverse wraps glm_mat4_inv"},
+      {"glm_translate_make(m, v)",
+       "cglm/affine.h:52", "transform_apply",
+       ""},
+      {"glm_scale_uni(m, s)",
+       "cglm/affine.h:112", "transform_apply",
+       ""},
+      {"glm_rotate_make(m, angle, axis)",
+       "cglm/affine.h:128", "",
+       "the axis-angle matrix (Rodrigues, axis normalized; affine.h:128-151): no capability maps an axis-angle to a matrix (to_matrix takes a quaternion)"},
+      {"glm_decompose(m, t, r, s)",
+       "cglm/affine.h:230", "transform_compose",
+       ""},
+      {"glm_decompose_rs(m, r, s)",
+       "cglm/affine.h:190", "",
+       "the rotation and scale part of glm_decompose, which calls it (affine.h:230-233): the same code as the transform read-back"},
+      {"glm_decompose_scalev(m, s)",
+       "cglm/affine.h:158", "",
+       "the column norms, the scale part of glm_decompose_rs: the same code"},
+      {"glm_uniscaled(m)",
+       "cglm/affine.h:174", "",
+       "a predicate on the scale vector, no rotation"},
+      {"glm_rotate_x / glm_rotate_y / glm_rotate_z (3 functions)",
+       "cglm/affine-pre.h:144", "",
+       "a transform times the elementary rotation about one axis: no capability of the contract (an elementary rotation)"},
+      {"glm_rotate(m, angle, axis)",
+       "cglm/affine-pre.h:218", "",
+       "m times glm_rotate_make(angle, axis) (affine-pre.h:218-222): the axis-angle matrix, no capability of the contract"},
+      {"glm_rotate_at / glm_rotate_atm (2 functions)",
+       "cglm/affine-pre.h:235", "",
+       "rotation about a pivot: no capability takes a pivot"},
+      {"glm_rotated_x / glm_rotated_y / glm_rotated_z / glm_rotated / glm_rotated_at (5 functions)",
+       "cglm/affine-post.h:121", "",
+       "the post-multiplied (rotation applied after m) twins of glm_rotate_*: the same axis-angle matrix, no capability of the contract"},
+      {"glm_vec3_rotate(v, angle, axis)",
+       "cglm/vec3.h:637", "",
+       "Rodrigues' rotation of a vector by an axis-angle (vec3.h:637-660): no capability rotates a vector by an axis-angle"},
+      {"glm_vec3_rotate_m4(m, v, dest)",
+       "cglm/vec3.h:675", "",
+       "the upper-left 3x3 of m applied to v (vec3.h:675-690): the matrix_apply of a mat4, same arithmetic as glm_mat3_mulv"},
+      {"glm_vec3_rotate_m3(m, v, dest)",
+       "cglm/vec3.h:698", "",
+       "m applied to v column by column (vec3.h:698-712): a second matrix-vector product; matrix_apply wraps glm_mat3_mulv"},
+      {"glm_vec3_ortho(v, dest)",
+       "cglm/vec3.h:811", "",
+       "a vector orthogonal to v (used by glm_quat_from_vecs for antiparallel inputs): not a rotation"},
+      {"glm_euler_order(ord, dest)",
+       "cglm/euler.h:60", "",
+       "decodes a glm_euler_seq into three axis indices: no rotation"},
+      {"glm_euler_angles(m, dest)",
+       "cglm/euler.h:72", "euler.from_quat[intrinsic xyz]",
+       ""},
+      {"glm_euler_xyz",
+       "cglm/euler.h:110", "euler.to_quat[intrinsic xyz]",
+       ""},
+      {"glm_euler",
+       "cglm/euler.h:148", "",
+       "glm_euler_xyz(angles, dest) (euler.h:148-150): the same code as euler.to_quat[intrinsic xyz]"},
+      {"glm_euler_xzy",
+       "cglm/euler.h:160", "euler.to_quat[intrinsic xzy]",
+       ""},
+      {"glm_euler_yxz",
+       "cglm/euler.h:200", "euler.to_quat[intrinsic yxz]",
+       ""},
+      {"glm_euler_yzx",
+       "cglm/euler.h:239", "euler.to_quat[intrinsic yzx]",
+       ""},
+      {"glm_euler_zxy",
+       "cglm/euler.h:278", "euler.to_quat[intrinsic zxy]",
+       ""},
+      {"glm_euler_zyx",
+       "cglm/euler.h:316", "euler.to_quat[intrinsic zyx]",
+       ""},
+      {"glm_euler_by_order(angles, ord, dest)",
+       "cglm/euler.h:355", "euler.to_quat[intrinsic xyz #2]",
+       ""},
+      {"glm_lookat / glm_look / glm_look_anyup (3 functions)",
+       "cglm/cam.h:350", "",
+       "view matrices from eye, target or direction and up: no capability of the contract (no law for look-at)"},
+      {"glms_quat_mul (and every other glms_ function of the struct API)",
+       "cglm/struct/quat.h:325", "",
+       "the by-value struct API: each glms_ function calls the glm_ function of the same name on the struct's raw array (e.g. struct/quat.h glms_quat_mul calls glm_quat_mul): the same code"},
+      {"glmc_quat_mul (and every other glmc_ function of the compiled API)",
+       "cglm/call/quat.h:102", "",
+       "the compiled copies in libcglm.so of the inline glm_ functions (call.h); the adapter uses the inline API, the same source"}
+  };
 }
 
 }  // namespace orientcheck::backends

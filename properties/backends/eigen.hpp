@@ -43,8 +43,21 @@
 //     1 − ε. It claims to be slerp.
 //   * FromTwoVectors(a, b) (Quaternion.h:638-672): the rotation taking direction a to direction b,
 //     half-way formula, an SVD for the axis when a·b < −1 + dummy_precision.
-// Capabilities Eigen lacks (rotation vectors, nearest rotation / orthonormalization as a function,
-// orient's bad-input behaviour) are not defined, so their properties are n/a.
+//   * rotate_sandwich: q * Quaternion(0, p) * q.inverse() with Eigen's own product and inverse()
+//     (Quaternion.h:150, 154): an evaluation independent of _transformVector.
+//   * nearest_rotation is not wrapped, although Transform<T, 3, Affine>::rotation() (Transform.h:
+//     1066-1069, computeRotationScaling's JacobiSVD polar factor) computes it: for a matrix with a
+//     NaN entry it returns uninitialized memory, different in every run (api_functions()).
+//   * transforms: orient's Transform (p ↦ s·rotate(r, p) + t) is Eigen's Transform<T, 3, Affine>
+//     built by fromPositionOrientationScale(t, r, (s, s, s)) (Transform.h:1151-1160: linear =
+//     R·diag(scale), translation = position); apply is Transform * Vector3 (linear·p +
+//     translation, Transform.h:416), compose is Transform * Transform (Transform.h:1498), inverse
+//     is inverse(Affine) (Transform.h:1223). Back to orient: translation(), and
+//     computeRotationScaling(&R, &S) for the rotation (Quaternion(R)) and the scale S(0, 0) (S is
+//     s·I for a uniform scale).
+// Capabilities Eigen lacks (rotation vectors, orthonormalization by Gram–Schmidt, orient's
+// bad-input behaviour) are not defined, so their properties are n/a. api_functions() lists every
+// public rotation function of Eigen's Geometry module and unsupported EulerAngles module.
 #pragma once
 
 #include <map>
@@ -100,6 +113,31 @@ Mat3<T> from_eigen(const EMat3<T>& e) {
   Mat3<T> a;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) a.m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = e(r, c);
+  return a;
+}
+
+template <class T>
+using EAffine = Eigen::Transform<T, 3, Eigen::Affine>;
+
+/// orient's Transform (p ↦ s·rotate(r, p) + t) → Eigen's Affine transform by
+/// fromPositionOrientationScale(position, orientation, scale) (Transform.h:1151-1160).
+template <class T>
+EAffine<T> to_eigen(const Transform<T>& a) {
+  EAffine<T> e;
+  e.fromPositionOrientationScale(to_eigen(a.translation), to_eigen(a.rotation), EVec3<T>::Constant(a.scale));
+  return e;
+}
+/// Eigen's Affine → orient: translation(), and computeRotationScaling (Transform.h:1098) for the
+/// rotation matrix (to a quaternion by Quaternion(MatrixBase), Quaternion.h:313) and the scaling
+/// matrix, s·I for a uniform scale: its (0, 0) entry is the scale.
+template <class T>
+Transform<T> from_eigen(const EAffine<T>& e) {
+  EMat3<T> rotation, scaling;
+  e.computeRotationScaling(&rotation, &scaling);
+  Transform<T> a;
+  a.translation = from_eigen<T>(EVec3<T>(e.translation()));
+  a.rotation = from_eigen<T>(EQuat<T>(rotation));
+  a.scale = scaling(0, 0);
   return a;
 }
 
@@ -192,6 +230,25 @@ struct Eigen3Backend {
     return eigen_detail::from_eigen<T>(
         eigen_detail::EQuat<T>::FromTwoVectors(eigen_detail::to_eigen(a), eigen_detail::to_eigen(b)));
   }
+  // q * (0, p) * q.inverse(): Eigen's product (Quaternion.h:150) and inverse() (:154), not the
+  // closed form; the vector part of the result.
+  static Vec3<T> rotate_sandwich(const Quat<T>& q, const Vec3<T>& p) {
+    const eigen_detail::EQuat<T> e = eigen_detail::to_eigen(q);
+    const eigen_detail::EQuat<T> r = e * eigen_detail::EQuat<T>(T(0), p.x, p.y, p.z) * e.inverse();
+    return Vec3<T>{r.x(), r.y(), r.z()};
+  }
+  // Transform * Vector3 (Transform.h:416: linear * p + translation).
+  static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p) {
+    return eigen_detail::from_eigen<T>(eigen_detail::EVec3<T>(eigen_detail::to_eigen(a) * eigen_detail::to_eigen(p)));
+  }
+  // Transform * Transform (Transform.h:1498-1510): the right operand first.
+  static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b) {
+    return eigen_detail::from_eigen<T>(eigen_detail::EAffine<T>(eigen_detail::to_eigen(a) * eigen_detail::to_eigen(b)));
+  }
+  // Transform::inverse(Affine) (Transform.h:1223-1240: the linear part inverted, translation −L⁻¹t).
+  static Transform<T> transform_inverse(const Transform<T>& a) {
+    return eigen_detail::from_eigen<T>(eigen_detail::EAffine<T>(eigen_detail::to_eigen(a).inverse(Eigen::Affine)));
+  }
 
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
@@ -209,8 +266,17 @@ struct Eigen3Backend {
             {"matrix_apply", "Eigen::Matrix3 operator*(Vector3)"},
             {"from_axis_angle", "Eigen::Quaternion(AngleAxis(angle, axis))"},
             {"to_axis_angle", "Eigen::AngleAxis(Quaternion)"},
-            {"rotation_between", "Eigen::Quaternion::FromTwoVectors(a, b)"}};
+            {"rotation_between", "Eigen::Quaternion::FromTwoVectors(a, b)"},
+            {"rotate_sandwich", "Eigen::Quaternion::operator*(Quaternion), Eigen::Quaternion::inverse()"},
+            {"transform_apply", "Eigen::Transform::fromPositionOrientationScale, Transform operator*(Vector3), "
+                                "computeRotationScaling"},
+            {"transform_compose", "Eigen::Transform::fromPositionOrientationScale, Transform operator*(Transform), "
+                                  "computeRotationScaling"},
+            {"transform_inverse", "Eigen::Transform::fromPositionOrientationScale, Transform::inverse(Affine), "
+                                  "computeRotationScaling"}};
   }
+
+  static std::vector<ApiFunction> api_functions();
 
   /// The conventions Eigen documents that differ from orient's (backend.hpp, DeclaredConvention),
   /// each with its header line (relative to /usr/include). Both Euler families cover the same 12
@@ -316,6 +382,201 @@ std::vector<Interpolator<T>> Eigen3Backend<T>::interpolators() {
     return ed::from_eigen<T>(ed::to_eigen(p).slerp(t, ed::to_eigen(q)));
   };
   return {m};
+}
+
+// Every public function of Eigen's Geometry module (and of unsupported/Eigen/EulerAngles) that takes
+// or returns a rotation, read from the installed headers (paths under /usr/include, Eigen 3.4.0):
+// wrapped by a capability, or listed with the reason no law can check it (backend.hpp, ApiFunction).
+// One entry for several overloads or accessors when they share one code path.
+template <class T>
+std::vector<ApiFunction> Eigen3Backend<T>::api_functions() {
+  return {
+      {"Eigen::Quaternion(w, x, y, z)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:297", "",
+       "the (w, x, y, z) constructor: the adapter's conversion into Eigen, exercised by every capability"},
+      {"Eigen::Quaternion(const Scalar* data)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:300", "",
+       "construction from an (x, y, z, w) array: a storage view, no computation"},
+      {"Eigen::Map<Quaternion> (2 classes)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:421", "",
+       "a Quaternion view of an (x, y, z, w) array: the same QuaternionBase code as Quaternion"},
+      {"Eigen::Quaternion(const Quaternion<OtherScalar>&) / cast<NewScalar>() (2 overloads)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:195", "",
+       "scalar conversion, no rotation arithmetic"},
+      {"Eigen::QuaternionBase::w/x/y/z/vec/coeffs",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:72", "",
+       "component accessors: the adapter's conversion out of Eigen"},
+      {"Eigen::QuaternionBase::operator*(QuaternionBase)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:150", "multiply",
+       ""},
+      {"Eigen::QuaternionBase::operator*=(QuaternionBase)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:151", "",
+       "operator*= of multiply: operator* calls the same quat_product (Quaternion.h:516-520)"},
+      {"Eigen::QuaternionBase::conjugate",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:157", "conjugate",
+       ""},
+      {"Eigen::QuaternionBase::inverse",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:154", "inverse",
+       ""},
+      {"Eigen::QuaternionBase::normalized",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:132", "normalize",
+       ""},
+      {"Eigen::QuaternionBase::normalize",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:129", "",
+       "in-place twin of normalized(): both are coeffs().normalize[d]() (Quaternion.h:129-132)"},
+      {"Eigen::QuaternionBase::norm / squaredNorm (2 functions)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:125", "",
+       "the 4-vector norms of coeffs(), no capability of the contract (normalize covers their use)"},
+      {"Eigen::QuaternionBase::dot",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:139", "",
+       "the 4-vector dot product of coeffs(); no capability of the contract"},
+      {"Eigen::QuaternionBase::angularDistance",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:141", "",
+       "the angle between two rotations: no capability of the contract (orient::angle_between is the catalogue's reference, not a backend capability)"},
+      {"Eigen::QuaternionBase::isApprox / operator== / operator!= (3 functions)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:182", "",
+       "comparisons of coefficients, no rotation arithmetic"},
+      {"Eigen::QuaternionBase::Identity / setIdentity (2 functions)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:111", "",
+       "the constant identity quaternion: no input to check a law on"},
+      {"Eigen::Quaternion::UnitRandom",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:335", "",
+       "a random rotation from std::rand: a generator, no input to check a law on"},
+      {"Eigen::QuaternionBase::_transformVector / operator*(Vector3)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:186", "rotate",
+       ""},
+      {"Eigen::QuaternionBase::toRotationMatrix",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:144", "to_matrix",
+       ""},
+      {"Eigen::RotationBase::matrix / toRotationMatrix (2 functions)",
+       "eigen3/Eigen/src/Geometry/RotationBase.h:50", "",
+       "forward to the derived class's toRotationMatrix() (RotationBase.h:45-50): the same code as to_matrix"},
+      {"Eigen::Quaternion(const MatrixBase&)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:313", "from_matrix",
+       ""},
+      {"Eigen::QuaternionBase::operator=(const MatrixBase&)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:106", "",
+       "the assignment the matrix constructor calls (Quaternion.h:313 is *this = other): the same quaternionbase_assign_impl as from_matrix"},
+      {"Eigen::Quaternion(const AngleAxis&)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:306", "from_axis_angle",
+       ""},
+      {"Eigen::QuaternionBase::operator=(const AngleAxis&)",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:105", "",
+       "the assignment the AngleAxis constructor calls (Quaternion.h:306 is *this = aa): the same code as from_axis_angle"},
+      {"Eigen::Quaternion::FromTwoVectors",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:338", "rotation_between",
+       ""},
+      {"Eigen::QuaternionBase::setFromTwoVectors",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:148", "",
+       "in-place form of FromTwoVectors, which calls it (Quaternion.h:705-710): the same code as rotation_between"},
+      {"Eigen::QuaternionBase::slerp",
+       "eigen3/Eigen/src/Geometry/Quaternion.h:159", "interpolate[slerp]",
+       ""},
+      {"Eigen::AngleAxis(angle, axis)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:80", "from_axis_angle",
+       ""},
+      {"Eigen::AngleAxis(const QuaternionBase&)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:85", "to_axis_angle",
+       ""},
+      {"Eigen::AngleAxis::operator=(const QuaternionBase&)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:120", "",
+       "the assignment AngleAxis(q) calls (AngleAxis.h:85 is *this = q): the same code as to_axis_angle"},
+      {"Eigen::AngleAxis::angle / axis (2 accessors)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:91", "to_axis_angle",
+       ""},
+      {"Eigen::AngleAxis(const MatrixBase&)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:88", "",
+       "matrix to axis-angle: AngleAxis.h:197-213 converts by Quaternion(mat) (from_matrix) and then AngleAxis(q) (to_axis_angle); no separate code"},
+      {"Eigen::AngleAxis::fromRotationMatrix / operator=(const MatrixBase&) (2 functions)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:125", "",
+       "the same Quaternion(mat) then AngleAxis(q) path as AngleAxis(const MatrixBase&) (AngleAxis.h:197-213)"},
+      {"Eigen::AngleAxis::toRotationMatrix",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:126", "",
+       "axis-angle straight to a matrix (Rodrigues, AngleAxis.h:218-241): no capability of the contract maps an axis-angle to a matrix (to_matrix takes a quaternion)"},
+      {"Eigen::AngleAxis::operator*(AngleAxis) / operator*(Quaternion) / operator*(Quaternion, AngleAxis) (3 overloads)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:104", "euler.to_quat[intrinsic xyz]",
+       ""},
+      {"Eigen::AngleAxis::inverse",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:116", "",
+       "AngleAxis(-angle, axis) (AngleAxis.h:116-117): negation of a stored angle, no capability on axis-angles"},
+      {"Eigen::AngleAxis::Identity / isApprox / cast (3 functions)",
+       "eigen3/Eigen/src/Geometry/AngleAxis.h:145", "",
+       "a constant, a coefficient comparison and a scalar conversion: no rotation arithmetic"},
+      {"Eigen::MatrixBase::eulerAngles(a0, a1, a2)",
+       "eigen3/Eigen/src/Core/MatrixBase.h:400", "euler.from_quat[intrinsic xyz]",
+       ""},
+      {"Eigen::EulerAngles<T, EulerSystem>(alpha, beta, gamma)",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:142", "euler.to_quat[intrinsic xyz #2]",
+       ""},
+      {"Eigen::EulerAngles::operator QuaternionType",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:276", "euler.to_quat[intrinsic xyz #2]",
+       ""},
+      {"Eigen::EulerAngles(const RotationBase&)",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:176", "euler.from_quat[intrinsic xyz #2]",
+       ""},
+      {"Eigen::EulerAngles(const MatrixBase&) / operator=(const MatrixBase&) (2 functions)",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:162", "",
+       "the matrix (or 3-vector of angles) form of EulerAngles(const RotationBase&): both reach System::CalcEulerAngles on the rotation matrix (EulerAngles.h:176, 336-345), the from_quat path"},
+      {"Eigen::EulerAngles::operator=(const RotationBase&)",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:255", "",
+       "assignment twin of EulerAngles(const RotationBase&): the same CalcEulerAngles call (EulerAngles.h:256)"},
+      {"Eigen::EulerAngles::toRotationMatrix",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:269", "",
+       "static_cast<QuaternionType>(*this).toRotationMatrix() (EulerAngles.h:272): the to_quat path followed by to_matrix"},
+      {"Eigen::EulerAngles::inverse / operator- (2 functions)",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerAngles.h:215", "",
+       "negates the three angles (EulerAngles.h:217-219), documented as 'the Euler angles rotation inverse': no capability of the contract inverts Euler angles (the negated triple of an intrinsic a-b-c rotation is in general NOT its inverse, which is c-b-a with negated angles)"},
+      {"Eigen::EulerSystem::CalcEulerAngles",
+       "eigen3/unsupported/Eigen/src/EulerAngles/EulerSystem.h:257", "euler.from_quat[intrinsic xyz #2]",
+       ""},
+      {"Eigen::Transform::fromPositionOrientationScale",
+       "eigen3/Eigen/src/Geometry/Transform.h:611", "transform_compose",
+       ""},
+      {"Eigen::Transform::operator*(EigenBase) (point)",
+       "eigen3/Eigen/src/Geometry/Transform.h:435", "transform_apply",
+       ""},
+      {"Eigen::Transform::operator*(Transform)",
+       "eigen3/Eigen/src/Geometry/Transform.h:487", "transform_compose",
+       ""},
+      {"Eigen::Transform::inverse(TransformTraits)",
+       "eigen3/Eigen/src/Geometry/Transform.h:615", "transform_inverse",
+       ""},
+      {"Eigen::Transform::computeRotationScaling",
+       "eigen3/Eigen/src/Geometry/Transform.h:604", "transform_compose",
+       ""},
+      {"Eigen::Transform::rotation",
+       "eigen3/Eigen/src/Geometry/Transform.h:600", "",
+       "not wrapped as nearest_rotation: for a matrix with a NaN entry its JacobiSVD returns uninitialized memory "
+       "(the survey's results changed from run to run, in float even NaN vs finite), which would make the report "
+       "irreproducible; its polar factor of finite matrices is also reached by transform_compose"},
+      {"Eigen::Transform::computeScalingRotation",
+       "eigen3/Eigen/src/Geometry/Transform.h:607", "",
+       "the scaling x rotation order of computeRotationScaling's SVD (Transform.h:1128-1142): no capability splits a matrix as scaling times rotation"},
+      {"Eigen::Transform::rotate / prerotate / operator*(RotationBase) / operator*=(RotationBase) (4 functions)",
+       "eigen3/Eigen/src/Geometry/Transform.h:559", "",
+       "compose the linear part with toRotationMatrix() of a rotation by a dense product (Transform.h:938-960): to_matrix followed by matrix_multiply, no code of their own"},
+      {"Eigen::Transform(const RotationBase&)",
+       "eigen3/Eigen/src/Geometry/Transform.h:276", "",
+       "a transform set to toRotationMatrix() of the rotation (Transform.h:1026): the to_matrix code"},
+      {"Eigen::RotationBase::operator*(Translation) / operator*(UniformScaling) / operator*(Transform) (3 overloads)",
+       "eigen3/Eigen/src/Geometry/RotationBase.h:56", "",
+       "build a Transform from toRotationMatrix() and a dense product: to_matrix and matrix_multiply code"},
+      {"Eigen::Translation::operator*(RotationBase)",
+       "eigen3/Eigen/src/Geometry/Translation.h:106", "",
+       "builds an Isometry from toRotationMatrix(): the to_matrix code"},
+      {"Eigen::Rotation2D (class: angle, toRotationMatrix, fromRotationMatrix, slerp, inverse, operator*)",
+       "eigen3/Eigen/src/Geometry/Rotation2D.h:41", "",
+       "a 2D rotation (one angle in the plane): the catalogue's laws are on 3D rotations"},
+      {"Eigen::umeyama(src, dst, with_scaling)",
+       "eigen3/Eigen/src/Geometry/Umeyama.h:95", "",
+       "least-squares similarity between two point sets (Umeyama 1991): no capability of the contract registers point sets"},
+      {"Eigen::MatrixBase::operator*(MatrixBase) (Matrix3 * Matrix3)",
+       "eigen3/Eigen/src/Core/MatrixBase.h:166", "matrix_multiply",
+       ""},
+      {"Eigen::MatrixBase::operator*(MatrixBase) (Matrix3 * Vector3)",
+       "eigen3/Eigen/src/Core/MatrixBase.h:166", "matrix_apply",
+       ""}
+  };
 }
 
 }  // namespace orientcheck::backends

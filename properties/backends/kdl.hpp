@@ -158,6 +158,7 @@ struct KdlBackend {
 
   static std::vector<EulerConvention<double>> euler_conventions();
   static std::vector<Interpolator<double>> interpolators();
+  static std::vector<ApiFunction> api_functions();
 
   /// The KDL function behind each capability (Euler conventions carry their own).
   static std::map<std::string, std::string> library_functions() {
@@ -333,6 +334,111 @@ inline std::vector<EulerConvention<double>> KdlBackend::euler_conventions() {
     out.push_back(std::move(c));
   }
   return out;
+}
+
+// Every public KDL function that takes or returns a rotation (backend.hpp, ApiFunction), read from the
+// installed headers (paths under /usr/include: kdl/frames.hpp, frames.inl, rotational_interpolation_sa.hpp,
+// framevel.hpp, frameacc.hpp). KDL has no quaternion type, so the quaternion capabilities it lacks
+// (product, conjugate, inverse, normalize, quaternion slerp) have no entry of their own; the matrix
+// functions that resemble them say why they are not those capabilities.
+inline std::vector<ApiFunction> KdlBackend::api_functions() {
+  const std::string f = "kdl/frames.hpp:";
+  const std::string no_quat =
+      "of a rotation MATRIX: the contract's quaternion capability takes any nonzero quaternion (the laws draw "
+      "non-unit ones), which KDL cannot take in (Rotation::Quaternion requires a unit one, frames.hpp:418), and "
+      "KDL has no quaternion arithmetic";
+  const std::string no_scale =
+      "KDL::Frame is a rigid transform without orient's uniform scale, which the transform laws generate "
+      "(transform laws n/a)";
+  return {
+      {"KDL::Rotation::Rotation(double Xx, double Yx, double Zx, double Xy, ...) (nine scalars)", f + "309", "",
+       "the element constructor (row by row): storage; the adapter converts through operator()(i, j)"},
+      {"KDL::Rotation::Rotation(const Vector& x, const Vector& y, const Vector& z)", f + "312", "",
+       "builds the matrix from its columns: storage, no computation"},
+      {"KDL::Rotation::operator*(const Vector& v)", f + "320", "matrix_apply", ""},
+      {"KDL::operator*(const Rotation& lhs, const Rotation& rhs)", f + "328", "matrix_multiply", ""},
+      {"KDL::Rotation::SetInverse()", f + "331", "", "in-place transpose; the Inverse() entry says why not mapped"},
+      {"KDL::Rotation::Inverse()", f + "334", "", "the transpose, i.e. the inverse " + no_quat},
+      {"KDL::Rotation::Inverse(const Vector& v)", f + "337", "",
+       "R^T v, the inverse rotation applied to a vector (\"The same as R.Inverse()*v\", frames.hpp:336): no "
+       "capability applies an inverse"},
+      {"KDL::Rotation::Inverse(const Wrench& arg), Inverse(const Twist& arg)", f + "340", "",
+       "R^T applied to both 3-vectors of a wrench or twist: the code of Inverse(const Vector&), twice"},
+      {"KDL::Rotation::Identity()", f + "346", "", "a constant"},
+      {"KDL::Rotation::RotX(double angle)", f + "351", "",
+       "the rotation about x only (frames.inl:605-609): a special case of Rot(axis, angle), no capability of its "
+       "own"},
+      {"KDL::Rotation::RotY(double angle)", f + "353", "", "the rotation about y only: as RotX"},
+      {"KDL::Rotation::RotZ(double angle)", f + "355", "", "the rotation about z only: as RotX"},
+      {"KDL::Rotation::DoRotX(double angle), DoRotY, DoRotZ", f + "358", "",
+       "*this = *this * RotX(angle) in place (frames.hpp:356-357): RotX and matrix_multiply's product, fused"},
+      {"KDL::Rotation::Rot(const Vector& rotvec, double angle)", f + "370", "from_axis_angle", ""},
+      {"KDL::Rotation::Rot2(const Vector& rotvec, double angle)", f + "373", "",
+       "the unit-axis form of Rot (\"rotvec should be normalized\", frames.hpp:372): a second function for "
+       "from_axis_angle, whose primary is Rot (\"It is not necessary to normalize rotvec\", frames.hpp:366)"},
+      {"KDL::Rotation::GetRot()", f + "377", "to_rotation_vector", ""},
+      {"KDL::Rotation::GetRotAngle(Vector& axis, double eps)", f + "387", "to_axis_angle", ""},
+      {"KDL::Rotation::EulerZYZ(double Alfa, double Beta, double Gamma)", f + "398", "euler.to_quat[intrinsic zyz]",
+       ""},
+      {"KDL::Rotation::GetEulerZYZ(double& alpha, double& beta, double& gamma)", f + "415",
+       "euler.from_quat[intrinsic zyz]", ""},
+      {"KDL::Rotation::Quaternion(double x, double y, double z, double w)", f + "419", "to_matrix", ""},
+      {"KDL::Rotation::GetQuaternion(double& x, double& y, double& z, double& w)", f + "423", "from_matrix", ""},
+      {"KDL::Rotation::RPY(double roll, double pitch, double yaw)", f + "435", "euler.to_quat[extrinsic xyz]", ""},
+      {"KDL::Rotation::GetRPY(double& roll, double& pitch, double& yaw)", f + "455", "euler.from_quat[extrinsic xyz]",
+       ""},
+      {"KDL::Rotation::EulerZYX(double Alfa, double Beta, double Gamma)", f + "469", "euler.to_quat[intrinsic zyx]",
+       ""},
+      {"KDL::Rotation::GetEulerZYX(double& Alfa, double& Beta, double& Gamma)", f + "493",
+       "euler.from_quat[intrinsic zyx]", ""},
+      {"KDL::Rotation::operator*(const Twist& arg), operator*(const Wrench& arg)", f + "501", "",
+       "R applied to both 3-vectors of a twist or wrench: the code of operator*(const Vector&), twice"},
+      {"KDL::Rotation::UnitX(), UnitY(), UnitZ() (and the setters UnitX(const Vector&), ...)", f + "510", "",
+       "read or write one column of the matrix: storage, no computation"},
+      {"KDL::operator==(const Rotation& a, const Rotation& b), operator!=", f + "550", "",
+       "the literal (exact) comparison (\"The literal equality operator==()\", frames.hpp:549): no capability"},
+      {"KDL::Equal(const Rotation& a, const Rotation& b, double eps)", f + "557", "",
+       "componentwise comparison with a tolerance: no capability"},
+      {"KDL::Frame::Frame(const Rotation& R, const Vector& V), Frame(const Rotation& R)", f + "577", "", no_scale},
+      {"KDL::Frame::Inverse(), Inverse(const Vector&), Inverse(const Wrench&), Inverse(const Twist&)", f + "602", "",
+       no_scale},
+      {"KDL::Frame::operator*(const Vector& arg), operator*(const Wrench&), operator*(const Twist&)", f + "618", "",
+       no_scale},
+      {"KDL::operator*(const Frame& lhs, const Frame& rhs)", f + "637", "", no_scale},
+      {"KDL::Frame::Integrate(const Twist& t_this, double frequency)", f + "645", "",
+       "a time-step integrator of a twist (frames.inl:624-634); " + no_scale},
+      {"KDL::Frame::DH_Craig1989(double a, double alpha, double d, double theta), DH(...)", f + "693", "",
+       "Denavit-Hartenberg link frames (RotX/RotZ products with translations): " + no_scale},
+      {"KDL::Rotation2::Rotation2(double angle_rad), Rot(double angle), operator*, Inverse", f + "1059", "",
+       "a 2D rotation (an angle in the plane): the catalogue's laws are three-dimensional"},
+      {"KDL::diff(const Rotation& R_a_b1, const Rotation& R_a_b2, double dt)", f + "1175", "",
+       "R_a_b1 * (R_a_b1^-1 R_a_b2).GetRot() / dt (frames.inl:1133-1136): with R_a_b1 = I the rotation "
+       "vector of GetRot (the primary, mapped as to_rotation_vector) through two more matrix products"},
+      {"KDL::diff(const Frame& F_a_b1, const Frame& F_a_b2, double dt)", f + "1185", "",
+       "the twist between two frames: diff of the rotations plus the translation; " + no_scale},
+      {"KDL::addDelta(const Rotation& R_w_a, const Vector& da_w, double dt)", f + "1220", "",
+       "Rot(da_w * dt) * R_w_a (frames.inl:1160-1162): with R_w_a = I the free Rot(Vector) (the primary, mapped as "
+       "from_rotation_vector) and a matrix product"},
+      {"KDL::addDelta(const Frame& F_w_a, const Twist& da_w, double dt)", f + "1232", "",
+       "addDelta of the rotation plus the translation; " + no_scale},
+      {"KDL::Rot(const Vector& axis_a_b)", "kdl/frames.inl:1107", "from_rotation_vector", ""},
+      {"KDL::RotationalInterpolation_SingleAxis::SetStartEnd(Rotation start, Rotation end)",
+       "kdl/rotational_interpolation_sa.hpp:71", "interpolate_matrices", ""},
+      {"KDL::RotationalInterpolation_SingleAxis::Angle()", "kdl/rotational_interpolation_sa.hpp:72", "",
+       "the total angle of SetStartEnd's rotation: the end of Pos's parameter range, used inside both "
+       "single-axis entries"},
+      {"KDL::RotationalInterpolation_SingleAxis::Pos(double th)", "kdl/rotational_interpolation_sa.hpp:73",
+       "interpolate[single_axis]", ""},
+      {"KDL::RotationalInterpolation_SingleAxis::Vel(double th, double thd), Acc(double th, double thd, double thdd)",
+       "kdl/rotational_interpolation_sa.hpp:74", "",
+       "the angular velocity and acceleration along the single-axis path: no capability"},
+      {"KDL::RotationVel (Rotation with its angular velocity: RotX/RotY/RotZ/Rot, Inverse, operator*)",
+       "kdl/framevel.hpp:147", "",
+       "a Rotation and its time derivative (automatic differentiation for kinematics): the rotation part is the "
+       "Rotation code above"},
+      {"KDL::RotationAcc (Rotation with angular velocity and acceleration)", "kdl/frameacc.hpp:110", "",
+       "a Rotation and its first two time derivatives: the rotation part is the Rotation code above"},
+  };
 }
 
 }  // namespace orientcheck::backends

@@ -43,10 +43,22 @@
 //    822-849, inline): Hocevar's half-way formula, identity when RealEqual(b, 2a) (an ABSOLUTE
 //    tolerance of FLT_EPSILON on b − 2a = |u||v|(1 − cos), OgreMath.h:678-681), and a half turn
 //    about an axis orthogonal to the source for b < 1e-6·a.
+//  * transforms: Affine3 (OgreMatrix4.h:318-390) is OGRE's (position, orientation, scale) transform,
+//    built by makeTransform(position, scale, orientation) ("Transform is performed in the order
+//    scale, rotate, translation", OgreMatrix4.h:202-209: p ↦ R·(s p) + t, orient's apply for a
+//    uniform s), composed by operator*(Affine3, Affine3) (OgreMatrix4.h:522, the 3×4 product, the
+//    right operand applied first), inverted by makeInverseTransform(position, scale, orientation)
+//    ("performing -translation, -rotate, 1/scale in that order", OgreMatrix4.h:211-216), applied to
+//    a point by operator*(Affine3, Vector3) (OgreMatrix4.h:563) and decomposed back into (position,
+//    scale, orientation) by Affine3::decomposition (OgreMatrix4.h:388, compiled: the adapter test
+//    pins that the scale of 2·R comes back as 2 to a few ε and the orientation as R). orient's
+//    uniform scale s goes in as Vector3(s, s, s) and comes back as the decomposed scale's x (the
+//    three agree to rounding for the uniform scales the laws generate). (This adapter used to leave
+//    transforms n/a as "the adapter's algorithm"; decomposition is OGRE's own function, so they are
+//    mapped now.)
 // Capabilities not defined (their properties are n/a): nearest_rotation (Matrix3 has an SVD and
-// a QDU decomposition, but no function returning the nearest rotation), transforms (Matrix4 /
-// Affine3 are matrices, not orient's (translation, rotation, uniform scale) triple; composing and
-// decomposing them would be the adapter's algorithm, not OGRE's), and orient's bad-input behaviour.
+// a QDU decomposition, but no function returning the nearest rotation), and orient's bad-input
+// behaviour.
 #pragma once
 
 #include <map>
@@ -57,6 +69,7 @@
 
 #include <OgreMath.h>
 #include <OgreMatrix3.h>
+#include <OgreMatrix4.h>
 #include <OgrePrerequisites.h>
 #include <OgreQuaternion.h>
 #include <OgreVector.h>
@@ -89,6 +102,19 @@ inline Mat3<float> from_ogre(const Ogre::Matrix3& m) {
   return a;
 }
 
+/// orient's Transform (translation, rotation, uniform scale) → Affine3(position, orientation, scale)
+/// (OgreMatrix4.h:325, makeTransform) with the scale Vector3(s, s, s).
+inline Ogre::Affine3 affine(const Transform<float>& a) {
+  return Ogre::Affine3(to_ogre(a.translation), to_ogre(a.rotation), Ogre::Vector3(a.scale, a.scale, a.scale));
+}
+/// Affine3::decomposition(position, scale, orientation) (OgreMatrix4.h:388) → orient's Transform; the
+/// uniform scale is the decomposed scale's x.
+inline Transform<float> decomposed(const Ogre::Affine3& m) {
+  Ogre::Vector3 position, scale;
+  Ogre::Quaternion orientation;
+  m.decomposition(position, scale, orientation);
+  return Transform<float>{from_ogre(position), from_ogre(orientation), scale.x};
+}
 using FromEuler = void (Ogre::Matrix3::*)(const Ogre::Radian&, const Ogre::Radian&, const Ogre::Radian&);
 using ToEuler = bool (Ogre::Matrix3::*)(Ogre::Radian&, Ogre::Radian&, Ogre::Radian&) const;
 
@@ -224,8 +250,26 @@ struct OgreBackend {
   // transposition). Called as is: OgreMatrix3.h:211 ADDS dot1·q1 where Gram-Schmidt subtracts it.
   static Mat3<T> orthonormalize(const Mat3<T>& m) { return ogre_detail::from_ogre(ogre_detail::to_ogre(m).orthonormalised()); }
 
+  // OgreMatrix4.h:325 Affine3(position, orientation, scale) = makeTransform, then OgreMatrix4.h:563
+  // operator*(Affine3, Vector3).
+  static Vec3<T> transform_apply(const Transform<T>& a, const Vec3<T>& p) {
+    return ogre_detail::from_ogre(Ogre::Vector3(ogre_detail::affine(a) * ogre_detail::to_ogre(p)));
+  }
+  // OgreMatrix4.h:522 operator*(Affine3, Affine3) (b applied first), then Affine3::decomposition.
+  static Transform<T> transform_compose(const Transform<T>& a, const Transform<T>& b) {
+    return ogre_detail::decomposed(ogre_detail::affine(a) * ogre_detail::affine(b));
+  }
+  // OgreMatrix4.h:216 makeInverseTransform(position, scale, orientation), then Affine3::decomposition.
+  static Transform<T> transform_inverse(const Transform<T>& a) {
+    Ogre::Affine3 inv;
+    inv.makeInverseTransform(ogre_detail::to_ogre(a.translation), Ogre::Vector3(a.scale, a.scale, a.scale),
+                             ogre_detail::to_ogre(a.rotation));
+    return ogre_detail::decomposed(inv);
+  }
+
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+  static std::vector<ApiFunction> api_functions();
 
   /// The OGRE function behind each capability (Euler conventions and interpolators carry their own).
   static std::map<std::string, std::string> library_functions() {
@@ -244,7 +288,11 @@ struct OgreBackend {
             {"from_rotation_vector", "Ogre::Quaternion::Exp() of (0, r/2)"},
             {"to_rotation_vector", "Ogre::Quaternion::Log(), times 2"},
             {"rotation_between", "Ogre::Vector3::getRotationTo(dest) (fallbackAxis = ZERO)"},
-            {"orthonormalize", "Ogre::Matrix3::orthonormalised()"}};
+            {"orthonormalize", "Ogre::Matrix3::orthonormalised()"},
+            {"transform_apply",
+             "Ogre::Affine3(position, orientation, scale) (makeTransform), operator*(Affine3, Vector3)"},
+            {"transform_compose", "operator*(Affine3, Affine3), Ogre::Affine3::decomposition"},
+            {"transform_inverse", "Ogre::Affine3::makeInverseTransform, Ogre::Affine3::decomposition"}};
   }
 
   /// The conventions OGRE documents that differ from orient's (backend.hpp, DeclaredConvention),
@@ -375,6 +423,25 @@ std::vector<Interpolator<T>> OgreBackend<T>::interpolators() {
     v.push_back(std::move(m));
   }
   {
+    // Squad(t, p, a, b, q) with its inner controls at the end points (a = p, b = q) and the default
+    // shortestPath = false: OgreQuaternion.cpp computes Slerp(2t(1 − t), Slerp(t, p, q, shortestPath),
+    // Slerp(t, a, b)), whose two inner slerps are then the same Slerp(t, p, q) along the given sign, and
+    // the outer slerp of two equal quaternions is that quaternion (its |dot| = 1 branch is the
+    // normalized lerp). So it reduces to Slerp(t, p, q) as given: held to exact slerp, no shortest path
+    // (probed in the adapter test). With shortestPath = true only the first inner slerp flips, and the
+    // result is not an interpolation between p and q (not listed).
+    Interpolator<T> m;
+    m.name = "squad_endpoint_controls";
+    m.functions = "Ogre::Quaternion::Squad(t, p, p, q, q) (shortestPath = false, the default)";
+    m.traits = unit;
+    m.traits.shortest_path = false;
+    m.traits.exact_slerp = true;
+    m.fn = [](const Quat<T>& p, const Quat<T>& q, const T& t) {
+      return from_ogre(Ogre::Quaternion::Squad(t, to_ogre(p), to_ogre(p), to_ogre(q), to_ogre(q)));
+    };
+    v.push_back(std::move(m));
+  }
+  {
     Interpolator<T> m;
     m.name = "slerp_extra_spins_0";
     m.functions = "Ogre::Quaternion::SlerpExtraSpins(t, p, q, 0)";
@@ -386,6 +453,189 @@ std::vector<Interpolator<T>> OgreBackend<T>::interpolators() {
     };
     v.push_back(std::move(m));
   }
+  return v;
+}
+
+// Every public function of OGRE's math that takes or returns a rotation (backend.hpp, ApiFunction),
+// read from the installed headers (paths under /usr/include: OgreQuaternion.h, OgreMatrix3.h,
+// OgreMatrix4.h, OgreMath.h, OgreVector.h), plus the scene-graph entry points of OgreNode.h and
+// OgreSceneNode.h. The Degree overloads are listed with the Radian ones they convert to.
+template <class T>
+std::vector<ApiFunction> OgreBackend<T>::api_functions() {
+  const std::string q = "OGRE/OgreQuaternion.h:";
+  const std::string m3 = "OGRE/OgreMatrix3.h:";
+  const std::string m4 = "OGRE/OgreMatrix4.h:";
+  const std::string scene = "needs a scene graph (a Node's orientation, composed with its parents')";
+  std::vector<ApiFunction> v{
+      {"Ogre::Quaternion::Quaternion(float fW, float fX, float fY, float fZ)", q + "69", "",
+       "the component constructor: the adapter's conversion into OGRE, used by every capability"},
+      {"Ogre::Quaternion::Quaternion(const Matrix3& rot)", q + "76", "",
+       "calls FromRotationMatrix(rot) (OgreQuaternion.h:78): same code as from_matrix"},
+      {"Ogre::Quaternion::Quaternion(const Radian& rfAngle, const Vector3& rkAxis)", q + "81", "",
+       "calls FromAngleAxis(rfAngle, rkAxis) (OgreQuaternion.h:83): same code as from_axis_angle"},
+      {"Ogre::Quaternion::Quaternion(const Vector3& xaxis, const Vector3& yaxis, const Vector3& zaxis)", q + "86", "",
+       "calls FromAxes(xaxis, yaxis, zaxis) (OgreQuaternion.h:88)"},
+      {"Ogre::Quaternion::Quaternion(const Vector3* akAxis)", q + "91", "",
+       "calls FromAxes(akAxis) (OgreQuaternion.h:93)"},
+      {"Ogre::Quaternion::FromRotationMatrix(const Matrix3& kRot)", q + "139", "from_matrix", ""},
+      {"Ogre::Quaternion::ToRotationMatrix(Matrix3& kRot)", q + "140", "to_matrix", ""},
+      {"Ogre::Quaternion::FromAngleAxis(const Radian& rfAngle, const Vector3& rkAxis)", q + "144", "from_axis_angle",
+       ""},
+      {"Ogre::Quaternion::ToAngleAxis(Radian& rfAngle, Vector3& rkAxis)", q + "145", "to_axis_angle", ""},
+      {"Ogre::Quaternion::ToAngleAxis(Degree& dAngle, Vector3& rkAxis)", q + "146", "",
+       "degrees wrapper of ToAngleAxis(Radian&, Vector3&) (OgreQuaternion.h:146-150)"},
+      {"Ogre::Quaternion::FromAxes(const Vector3& xAxis, const Vector3& yAxis, const Vector3& zAxis) (and Vector3*)",
+       q + "155", "",
+       "builds the Matrix3 with the axes as columns and calls FromRotationMatrix (OgreQuaternion.cpp): a second "
+       "from_matrix taking columns; FromRotationMatrix is the primary"},
+      {"Ogre::Quaternion::ToAxes(Vector3& xAxis, Vector3& yAxis, Vector3& zAxis) (and Vector3*)", q + "158", "",
+       "ToRotationMatrix, then its columns (OgreQuaternion.cpp): a second to_matrix giving columns"},
+      {"Ogre::Quaternion::xAxis(), yAxis(), zAxis()", q + "163", "",
+       "one column of the rotation matrix each (the images of the axes): parts of to_matrix, no capability of "
+       "their own"},
+      {"Ogre::Quaternion::operator+, operator-, operator*(float), operator*(float, Quaternion)", q + "183", "",
+       "linear quaternion arithmetic, not a rotation operation: no capability"},
+      {"Ogre::Quaternion::operator*(const Quaternion& rkQ)", q + "185", "multiply", ""},
+      {"Ogre::Quaternion::operator-()", q + "194", "", "negation, the same rotation: no capability"},
+      {"Ogre::Quaternion::Dot(const Quaternion& rkQ)", q + "206", "", "4D dot product: no capability"},
+      {"Ogre::Quaternion::Norm()", q + "211", "", "the norm: no capability (normalise is mapped as normalize)"},
+      {"Ogre::Quaternion::normalise()", q + "213", "normalize", ""},
+      {"Ogre::Quaternion::Inverse()", q + "219", "inverse", ""},
+      {"Ogre::Quaternion::UnitInverse()", q + "220", "conjugate", ""},
+      {"Ogre::Quaternion::Exp()", q + "221", "from_rotation_vector", ""},
+      {"Ogre::Quaternion::Log()", q + "222", "to_rotation_vector", ""},
+      {"Ogre::Quaternion::operator*(const Vector3& rkVector)", q + "225", "rotate", ""},
+      {"Ogre::Quaternion::getRoll(bool reprojectAxis = false)", q + "237", "euler.from_quat[extrinsic xyz]", ""},
+      {"Ogre::Quaternion::getPitch(bool reprojectAxis = false)", q + "248", "euler.from_quat[extrinsic xyz]", ""},
+      {"Ogre::Quaternion::getYaw(bool reprojectAxis = false)", q + "259", "euler.from_quat[extrinsic xyz]", ""},
+      {"Ogre::Quaternion::getRoll(bool reprojectAxis = true), getPitch, getYaw (the default)", q + "237", "",
+       "the angle of the reprojected local axis about one world axis (OgreQuaternion.h:227-236): each a separate "
+       "projection, not the angles of one Euler decomposition, so no Euler law applies"},
+      {"Ogre::Quaternion::equals(const Quaternion& rhs, const Radian& tolerance)", q + "265", "",
+       "a comparison with a tolerance (acos(2 d^2 - 1) <= tolerance): no capability"},
+      {"Ogre::Quaternion::orientationEquals(const Quaternion& other, float tolerance)", q + "281", "",
+       "a comparison with a tolerance (1 - d^2 < tolerance): no capability"},
+      {"Ogre::Quaternion::Slerp(Real fT, const Quaternion& rkP, const Quaternion& rkQ, bool shortestPath)", q + "299",
+       "interpolate[slerp]", ""},
+      {"Ogre::Quaternion::Slerp(..., shortestPath = true)", q + "299", "interpolate[slerp_shortest]", ""},
+      {"Ogre::Quaternion::SlerpExtraSpins(Real fT, const Quaternion& rkP, const Quaternion& rkQ, int iExtraSpins)",
+       q + "306", "interpolate[slerp_extra_spins_0]", ""},
+      {"Ogre::Quaternion::Intermediate(rkQ0, rkQ1, rkQ2, rka, rkB)", q + "311", "",
+       "computes squad's inner control points from three keys (OgreQuaternion.h:310-313): not an interpolation of "
+       "(p, q, t); squad itself is mapped with endpoint controls"},
+      {"Ogre::Quaternion::Squad(Real fT, rkP, rkA, rkB, rkQ, bool shortestPath)", q + "316",
+       "interpolate[squad_endpoint_controls]", ""},
+      {"Ogre::Quaternion::nlerp(Real fT, const Quaternion& rkP, const Quaternion& rkQ, bool shortestPath)", q + "334",
+       "interpolate[nlerp]", ""},
+      {"Ogre::Quaternion::nlerp(..., shortestPath = true)", q + "334", "interpolate[nlerp_shortest]", ""},
+      {"Ogre::Quaternion::isNaN()", q + "347", "", "a NaN test: no capability"},
+      {"Ogre::Matrix3::FromAxes(const Vector3& xAxis, const Vector3& yAxis, const Vector3& zAxis)", m3 + "119", "",
+       "sets the three columns (OgreMatrix3.h:121-123): storage, no computation"},
+      {"Ogre::Matrix3::operator*(const Matrix3& rkMatrix)", m3 + "148", "matrix_multiply", ""},
+      {"Ogre::operator*(const Vector3& rkVector, const Matrix3& rkMatrix)", m3 + "152", "",
+       "row vector times matrix, v^T M = M^T v: the inverse rotation; the column form is matrix_apply"},
+      {"Ogre::Matrix3::Transpose(), transpose()", m3 + "162", "",
+       "the transpose (the inverse of a rotation matrix): no capability inverts a matrix"},
+      {"Ogre::Matrix3::Inverse(Matrix3& rkInverse, Real fTolerance), Inverse(Real), inverse()", m3 + "163", "",
+       "general 3x3 inverse: no capability inverts a matrix"},
+      {"Ogre::Matrix3::SingularValueDecomposition(Matrix3& rkL, Vector3& rkS, Matrix3& rkR)", m3 + "182", "",
+       "an SVD, not a rotation: the nearest rotation L R^T would be the adapter's algorithm (nearest_rotation n/a)"},
+      {"Ogre::Matrix3::SingularValueComposition(const Matrix3& rkL, const Vector3& rkS, const Matrix3& rkR)",
+       m3 + "184", "", "L diag(S) R: the inverse of the SVD, no capability"},
+      {"Ogre::Matrix3::orthonormalised()", m3 + "188", "orthonormalize", ""},
+      {"Ogre::Matrix3::Orthonormalize() (deprecated)", m3 + "217", "",
+       "*this = orthonormalised() (OgreMatrix3.h:217): same code as orthonormalize"},
+      {"Ogre::Matrix3::QDUDecomposition(Matrix3& rkQ, Vector3& rkD, Vector3& rkU)", m3 + "220", "",
+       "Gram-Schmidt QDU factorization (OgreMatrix3.cpp); its Q is a second orthonormalization, and "
+       "orthonormalised() is the primary (the contract has one orthonormalize slot)"},
+      {"Ogre::Matrix3::ToAngleAxis(Vector3& rkAxis, Radian& rfAngle)", m3 + "226", "",
+       "the matrix form of Quaternion::ToAngleAxis (the primary, mapped as to_axis_angle); no capability takes "
+       "a matrix to an axis-angle"},
+      {"Ogre::Matrix3::ToAngleAxis(Vector3& rkAxis, Degree& rfAngle)", m3 + "227", "",
+       "degrees wrapper of Matrix3::ToAngleAxis(Vector3&, Radian&)"},
+      {"Ogre::Matrix3::FromAngleAxis(const Vector3& rkAxis, const Radian& fRadians)", m3 + "232", "",
+       "the matrix form of Quaternion::FromAngleAxis (the primary, mapped as from_axis_angle); no capability "
+       "takes an axis-angle to a matrix"},
+      {"Ogre::Matrix3::EigenSolveSymmetric(Real afEigenvalue[3], Vector3 akEigenvector[3])", m3 + "256", "",
+       "eigen-decomposition of a symmetric matrix: no capability"},
+      {"Ogre::Matrix3::TensorProduct(const Vector3& rkU, const Vector3& rkV, Matrix3& rkProduct)", m3 + "259", "",
+       "the outer product u v^T: no rotation"},
+      {"Ogre::Matrix3::hasScale()", m3 + "263", "", "tests the column lengths against 1: no capability"},
+      {"Ogre::operator*(const Matrix3& m, const Vector3& v)", m3 + "316", "matrix_apply", ""},
+      {"Ogre::Math::lookRotation(const Vector3& direction, const Vector3& yaw)", m3 + "324", "",
+       "a look-at basis (x = yaw x direction, y = direction x x, z = direction; OgreMatrix3.h:324-333): no look-at "
+       "capability in backend.hpp"},
+      {"Ogre::Math::makeViewMatrix(const Vector3& position, const Quaternion& orientation, const Affine3* "
+       "reflectMatrix)",
+       "OGRE/OgreMath.h:721", "",
+       "the inverse of a camera's (position, orientation) with an optional reflection: a view matrix, no "
+       "capability"},
+      {"Ogre::TransformBaseReal::makeTransform(const Vector3& position, const Vector3& scale, const Quaternion& "
+       "orientation)",
+       m4 + "209", "transform_apply", ""},
+      {"Ogre::TransformBaseReal::makeInverseTransform(const Vector3& position, const Vector3& scale, const "
+       "Quaternion& orientation)",
+       m4 + "216", "transform_inverse", ""},
+      {"Ogre::Matrix4::Matrix4(const Matrix3& m3x3), Matrix4(const Quaternion& rot), operator=(const Matrix3&)",
+       m4 + "248", "",
+       "a 4x4 holder of Matrix3 (or of rot.ToRotationMatrix, OgreMatrix4.h:257-262): to_matrix's code in a 4x4"},
+      {"Ogre::TransformBaseReal::linear(), set3x3Matrix(const Matrix3&)", m4 + "189", "",
+       "read/write the upper 3x3: storage, no computation"},
+      {"Ogre::TransformBaseReal::extract3x3Matrix(Matrix3&) (deprecated)", m4 + "196", "", "m3x3 = linear(): storage"},
+      {"Ogre::TransformBaseReal::extractQuaternion() (deprecated)", m4 + "197", "",
+       "Quaternion(linear()) (OgreMatrix4.h:197): same code as from_matrix"},
+      {"Ogre::Affine3::Affine3(const Vector3& position, const Quaternion& orientation, const Vector3& scale)",
+       m4 + "325", "transform_apply", ""},
+      {"Ogre::Matrix4::inverse(), adjoint()", m4 + "314", "",
+       "general 4x4 inverse / adjugate: no capability inverts a matrix (transform_inverse is makeInverseTransform)"},
+      {"Ogre::Affine3::inverse()", m4 + "384", "",
+       "the inverse of an affine 3x4 (compiled); a second function for transform_inverse, whose primary is "
+       "makeInverseTransform (it takes orient's (position, scale, orientation) triple)"},
+      {"Ogre::Affine3::decomposition(Vector3& position, Vector3& scale, Quaternion& orientation)", m4 + "388",
+       "transform_compose", ""},
+      {"Ogre::operator*(const Matrix4& m, const Matrix4& m2)", m4 + "497", "",
+       "4x4 product: no capability composes 4x4 matrices (transform_compose uses the Affine3 product)"},
+      {"Ogre::operator*(const Affine3& m, const Affine3& m2)", m4 + "522", "transform_compose", ""},
+      {"Ogre::operator*(const Matrix4& m, const Vector3& v)", m4 + "550", "",
+       "the projective form of the Affine3 product (divides by w): the transform_apply arithmetic plus a divide"},
+      {"Ogre::operator*(const Affine3& m, const Vector3& v)", m4 + "563", "transform_apply", ""},
+      {"Ogre::Vector3::getRotationTo(const Vector3& dest, const Vector3& fallbackAxis)", "OGRE/OgreVector.h:822",
+       "rotation_between", ""},
+      {"Ogre::Vector3::randomDeviant(const Radian& angle, const Vector3& up)", "OGRE/OgreVector.h:223", "",
+       "a random rotation of the vector by angle about a random axis: not deterministic, no capability"},
+      {"Ogre::Node::setOrientation(const Quaternion& q), getOrientation(), setOrientation(w, x, y, z)",
+       "OGRE/OgreNode.h:257", "", scene},
+      {"Ogre::Node::roll(const Radian& angle, TransformSpace relativeTo), pitch, yaw", "OGRE/OgreNode.h:410", "",
+       scene},
+      {"Ogre::Node::rotate(const Vector3& axis, const Radian& angle, TransformSpace relativeTo)", "OGRE/OgreNode.h:422",
+       "", scene},
+      {"Ogre::Node::rotate(const Quaternion& q, TransformSpace relativeTo)", "OGRE/OgreNode.h:426", "", scene},
+      {"Ogre::Node::_getDerivedOrientation()", "OGRE/OgreNode.h:522", "", scene},
+      {"Ogre::SceneNode::setDirection(const Vector3& vec, TransformSpace relativeTo, const Vector3& "
+       "localDirectionVector)",
+       "OGRE/OgreSceneNode.h:376", "", scene},
+      {"Ogre::SceneNode::lookAt(const Vector3& targetPoint, TransformSpace relativeTo, const Vector3& "
+       "localDirectionVector)",
+       "OGRE/OgreSceneNode.h:384", "", scene},
+  };
+  // The six Matrix3 Euler pairs, one convention each (euler_conventions()).
+  struct Pair {
+    const char* abc;
+    int from_line, to_line;
+  };
+  for (const Pair& p : {Pair{"XYZ", 249, 237}, Pair{"XZY", 250, 239}, Pair{"YXZ", 251, 241}, Pair{"YZX", 252, 243},
+                        Pair{"ZXY", 253, 245}, Pair{"ZYX", 254, 247}}) {
+    std::string seq = "intrinsic ";
+    for (const char* c = p.abc; *c != '\0'; ++c) seq += static_cast<char>(*c - 'X' + 'x');
+    const std::string abc(p.abc);
+    v.push_back({"Ogre::Matrix3::FromEulerAngles" + abc + "(const Radian&, const Radian&, const Radian&)",
+                 m3 + std::to_string(p.from_line), "euler.to_quat[" + seq + "]", ""});
+    v.push_back({"Ogre::Matrix3::ToEulerAngles" + abc + "(Radian&, Radian&, Radian&)", m3 + std::to_string(p.to_line),
+                 "euler.from_quat[" + seq + "]", ""});
+  }
+  // FromEulerAnglesZYX is also the to_quat of the 7th convention (extrinsic x-y-z, getPitch/Yaw/Roll).
+  v.push_back({"Ogre::Matrix3::FromEulerAnglesZYX(roll, yaw, pitch) as extrinsic x-y-z", m3 + "254",
+               "euler.to_quat[extrinsic xyz]", ""});
   return v;
 }
 

@@ -51,8 +51,16 @@
 //    lengths agree to about 1e-7 (absolute: any two vectors shorter than ~3e-4 — (1e-4, 0, 0) to
 //    (0, 1e-5, 0) gives an 11° turn instead of 90°), and for 1 + cos < 1e-7 returns a half turn
 //    about an axis orthogonal to the first vector.
+//  * nearest rotation: Matrixd::decompose(translation, rotation, scale, so) (osg/Matrixd:133-137,
+//    "decompose the matrix into translation, rotation, scale and scale orientation", Matrix_
+//    implementation.cpp with Shoemake's polar decomposition, MatrixDecomposition.cpp, in double)
+//    returns the rotation of the polar decomposition, which for det > 0 is the nearest rotation in
+//    the Frobenius norm (probed: 3e-16 from orient::nearest_rotation for R·(I + S), 2e-16 on a
+//    general matrix of det 13); mapped as nearest_rotation, its quaternion turned back into a
+//    matrix by Matrixd::makeRotate(Quat) (the library's to_matrix). The translation, scale and
+//    scale orientation are dropped.
 // Capabilities OSG lacks are not defined, so their properties are n/a: normalize (osg::Quat has
-// length() but no normalization), rotation vectors (no log/exp), nearest_rotation, transforms
+// length() but no normalization), rotation vectors (no log/exp), transforms
 // (orient::Transform has no counterpart in OSG's math; PositionAttitudeTransform is a scene-graph
 // node), and orient's bad-input behaviour.
 #pragma once
@@ -188,8 +196,20 @@ struct OsgBackend {
     return osg_detail::from_osg(o);
   }
 
+  // Matrixd::decompose(Vec3d& translation, Quat& rotation, Vec3d& scale, Quat& so) (osg/Matrixd:134,
+  // polar decomposition: see the header comment), then Matrixd::makeRotate(rotation).
+  static Mat3<T> nearest_rotation(const Mat3<T>& m) {
+    osg::Vec3d translation, scale;
+    osg::Quat rotation, scale_orientation;
+    osg_detail::to_osg(m).decompose(translation, rotation, scale, scale_orientation);
+    osg::Matrixd r;
+    r.makeRotate(rotation);
+    return osg_detail::from_osg(r);
+  }
+
   static std::vector<EulerConvention<T>> euler_conventions();
   static std::vector<Interpolator<T>> interpolators();
+  static std::vector<ApiFunction> api_functions();
 
   /// The OSG function behind each capability (Euler conventions and interpolators carry their own).
   static std::map<std::string, std::string> library_functions() {
@@ -205,7 +225,10 @@ struct OsgBackend {
             {"from_axis_angle", "osg::Quat::makeRotate(angle, Vec3d)"},
             {"to_axis_angle", "osg::Quat::getRotate(angle, Vec3d)"},
             {"rotation_between", "osg::Quat::makeRotate(Vec3d, Vec3d)"},
-            {"orthonormalize", "osg::Matrixd::orthoNormalize(Matrixd) (of the transposed matrix)"}};
+            {"orthonormalize", "osg::Matrixd::orthoNormalize(Matrixd) (of the transposed matrix)"},
+            {"nearest_rotation",
+             "osg::Matrixd::decompose(translation, rotation, scale, so) (of the transposed matrix), "
+             "osg::Matrixd::makeRotate(rotation)"}};
   }
 
   /// The conventions OSG documents that differ from orient's (backend.hpp, DeclaredConvention):
@@ -266,6 +289,150 @@ std::vector<Interpolator<T>> OsgBackend<T>::interpolators() {
     return osg_detail::from_osg(r);
   };
   return {m};
+}
+
+// Every public function of OSG's math (osg/Quat, osg/Matrixd, osg/Matrixf) that takes or returns a
+// rotation (backend.hpp, ApiFunction), read from the installed headers (paths under /usr/include),
+// plus the scene-graph and animation classes that carry a rotation. Several Matrixd functions are
+// compiled into libosg (source not installed) and documented nowhere as calling the Quat ones; their
+// "same code" reasons were checked bit for bit (osg_adapter_test, MatrixFormsAreTheQuatFunctions).
+template <class T>
+std::vector<ApiFunction> OsgBackend<T>::api_functions() {
+  const std::string q = "osg/Quat:";
+  const std::string m = "osg/Matrixd:";
+  const std::string float_vec =
+      "the Vec3f overload of the Vec3d one: the same double quaternion code with float vectors in and out; the "
+      "backend is double (osg::Quat is double only)";
+  std::vector<ApiFunction> v{
+      {"osg::Quat::Quat(value_type x, y, z, w)", q + "48", "",
+       "the component constructor: the adapter's conversion into OSG, used by every capability"},
+      {"osg::Quat::Quat(value_type angle, const Vec3d& axis)", q + "76", "",
+       "calls makeRotate(angle, axis) (osg/Quat:78): same code as from_axis_angle"},
+      {"osg::Quat::Quat(angle1, const Vec3d& axis1, angle2, axis2, angle3, axis3)", q + "88", "",
+       "calls makeRotate(angle1, axis1, ...) (osg/Quat:91-92): same code as the Euler conventions"},
+      {"osg::Quat::Quat(value_type angle, const Vec3f& axis), Quat(angle1, const Vec3f& axis1, ...)", q + "72", "",
+       float_vec},
+      {"osg::Quat::set(const Matrixd& matrix)", q + "154", "",
+       "Quat.cpp: *this = matrix.getRotate() (checked bit for bit in the adapter test): same code as from_matrix"},
+      {"osg::Quat::set(const Matrixf& matrix)", q + "152", "", "the Matrixf twin of set(const Matrixd&)"},
+      {"osg::Quat::get(Matrixd& matrix)", q + "158", "",
+       "Quat.cpp: matrix.makeRotate(*this) (checked bit for bit in the adapter test): same code as to_matrix"},
+      {"osg::Quat::get(Matrixf& matrix)", q + "156", "", "the Matrixf twin of get(Matrixd&)"},
+      {"osg::Quat::zeroRotation()", q + "175", "",
+       "an exact comparison with (0, 0, 0, 1) (osg/Quat:175): no capability"},
+      {"osg::Quat::operator*(value_type), operator*=(value_type), operator/(value_type), operator+, operator-",
+       q + "186", "", "linear quaternion arithmetic, not a rotation operation: no capability"},
+      {"osg::Quat::operator*(const Quat& rhs)", q + "202", "multiply", ""},
+      {"osg::Quat::operator*=(const Quat& rhs)", q + "211", "",
+       "in-place twin of operator*(rhs), the same formula (osg/Quat:213-216)"},
+      {"osg::Quat::operator/(const Quat& denom)", q + "244", "",
+       "(*this) * denom.inverse() (osg/Quat:246): multiply and inverse, both mapped"},
+      {"osg::Quat::operator/=(const Quat& denom)", q + "250", "", "in-place twin of operator/(denom)"},
+      {"osg::Quat::operator-()", q + "292", "", "negation, the same rotation: no capability"},
+      {"osg::Quat::length(), length2()", q + "298", "",
+       "the norm; no capability (OSG has no normalization, so normalize is n/a)"},
+      {"osg::Quat::conj()", q + "310", "conjugate", ""},
+      {"osg::Quat::inverse()", q + "316", "inverse", ""},
+      {"osg::Quat::makeRotate(value_type angle, value_type x, value_type y, value_type z)", q + "331", "",
+       "the scalar-axis overload of makeRotate(angle, const Vec3d&) (Quat.cpp), same formula"},
+      {"osg::Quat::makeRotate(value_type angle, const Vec3f& vec)", q + "333", "", float_vec},
+      {"osg::Quat::makeRotate(value_type angle, const Vec3d& vec)", q + "334", "from_axis_angle", ""},
+      {"osg::Quat::makeRotate(angle1, const Vec3f& axis1, angle2, axis2, angle3, axis3)", q + "336", "", float_vec},
+      {"osg::Quat::makeRotate(const Vec3f& vec1, const Vec3f& vec2)", q + "348", "", float_vec},
+      {"osg::Quat::makeRotate(const Vec3d& vec1, const Vec3d& vec2)", q + "354", "rotation_between", ""},
+      {"osg::Quat::makeRotate_original(const Vec3d& vec1, const Vec3d& vec2)", q + "356", "",
+       "the older acos/cross-product version of makeRotate(vec1, vec2): a second function for rotation_between, "
+       "whose primary is makeRotate (the one OSG's own code calls)"},
+      {"osg::Quat::getRotate(value_type& angle, value_type& x, value_type& y, value_type& z)", q + "359", "",
+       "the scalar-axis overload of getRotate(angle, Vec3d&) (Quat.cpp), same formula"},
+      {"osg::Quat::getRotate(value_type& angle, Vec3f& vec)", q + "362", "", float_vec},
+      {"osg::Quat::getRotate(value_type& angle, Vec3d& vec)", q + "365", "to_axis_angle", ""},
+      {"osg::Quat::slerp(value_type t, const Quat& from, const Quat& to)", q + "369", "interpolate[slerp]", ""},
+      {"osg::Quat::operator*(const Vec3f& v)", q + "372", "",
+       "the float twin of operator*(const Vec3d&), computed in float (Vec3f arithmetic, osg/Quat:372-382); the "
+       "backend is double (osg::Quat is double only)"},
+      {"osg::Quat::operator*(const Vec3d& v)", q + "385", "rotate", ""},
+      {"osg::Matrixd::Matrixd(const Quat& quat)", m + "38", "",
+       "calls makeRotate(quat) (osg/Matrixd:38): same code as to_matrix"},
+      {"osg::Matrixd::makeRotate(const Vec3d& from, const Vec3d& to), makeRotate(const Vec3f&, const Vec3f&)",
+       m + "114", "",
+       "Quat::makeRotate(from, to), then makeRotate(Quat) (checked bit for bit in the adapter test): "
+       "rotation_between and to_matrix, both mapped"},
+      {"osg::Matrixd::makeRotate(value_type angle, const Vec3d& axis), (angle, const Vec3f&), (angle, x, y, z)",
+       m + "116", "",
+       "Quat::makeRotate(angle, axis), then makeRotate(Quat) (checked bit for bit in the adapter test): "
+       "from_axis_angle and to_matrix, both mapped"},
+      {"osg::Matrixd::makeRotate(const Quat&)", m + "118", "to_matrix", ""},
+      {"osg::Matrixd::makeRotate(angle1, const Vec3d& axis1, angle2, axis2, angle3, axis3) (and Vec3f)", m + "122",
+       "",
+       "Quat::makeRotate(angle1, axis1, ...), then makeRotate(Quat) (checked bit for bit in the adapter test): "
+       "the Euler conventions and to_matrix, all mapped"},
+      {"osg::Matrixd::decompose(Vec3f& translation, Quat& rotation, Vec3f& scale, Quat& so)", m + "128", "",
+       "the Vec3f overload of decompose(Vec3d&, ...); same polar decomposition"},
+      {"osg::Matrixd::decompose(Vec3d& translation, Quat& rotation, Vec3d& scale, Quat& so)", m + "134",
+       "nearest_rotation", ""},
+      {"osg::Matrixd::makeLookAt(const Vec3d& eye, const Vec3d& center, const Vec3d& up)", m + "218", "",
+       "a gluLookAt view matrix (osg/Matrixd:215-217): no look-at capability in backend.hpp"},
+      {"osg::Matrixd::getLookAt(Vec3d& eye, Vec3d& center, Vec3d& up, lookDistance) (and Vec3f)", m + "229", "",
+       "the inverse of makeLookAt: no look-at capability in backend.hpp"},
+      {"osg::Matrixd::invert(const Matrixd&), invert_4x3, invert_4x4, inverse(const Matrixd&)", m + "233", "",
+       "a general 4x4 (or affine 4x3) inverse: no capability inverts a matrix"},
+      {"osg::Matrixd::orthoNormalize(const Matrixd& rhs)", m + "252", "orthonormalize", ""},
+      {"osg::Matrixd::rotate(...) (static, 7 overloads: from/to, angle/axis, three angles, Quat)", m + "262", "",
+       "static wrappers that construct a Matrixd and call the matching makeRotate (osg/Matrixd:485-533)"},
+      {"osg::Matrixd::orthoNormal(const Matrixd& matrix)", m + "275", "",
+       "static wrapper of orthoNormalize (osg/Matrixd:543-547)"},
+      {"osg::Matrixd::lookAt(const Vec3d& eye, const Vec3d& center, const Vec3d& up) (static, and Vec3f)", m + "313",
+       "", "static wrapper of makeLookAt (osg/Matrixd:593-599)"},
+      {"osg::Matrixd::preMult(const Vec3d& v), preMult(const Vec3f&)", m + "318", "",
+       "the row-vector product v * M that operator*(Vec3d, Matrixd) calls (osg/Matrixd:798-800): same code as "
+       "matrix_apply"},
+      {"osg::Matrixd::postMult(const Vec3d& v), postMult(const Vec3f&), operator*(const Vec3d&) (and Vec3f)",
+       m + "320", "",
+       "the column-vector product M * v, which with OSG's row-vector layout applies the INVERSE rotation; the "
+       "primary apply is v * M (matrix_apply)"},
+      {"osg::Matrixd::set(const Quat& q) (deprecated)", m + "331", "", "calls makeRotate(q) (osg/Matrixd:331)"},
+      {"osg::Matrixd::get(Quat& q) (deprecated)", m + "332", "", "calls getRotate() (osg/Matrixd:332)"},
+      {"osg::Matrixd::setRotate(const Quat& q)", m + "335", "",
+       "sets the upper 3x3 and keeps the translation; makeRotate(Quat) is makeIdentity + setRotate "
+       "(Matrix_implementation.cpp), so same code as to_matrix"},
+      {"osg::Matrixd::getRotate()", m + "340", "from_matrix", ""},
+      {"osg::Matrixd::transform3x3(const Vec3d& v, const Matrixd& m) (static, and the Vec3f/(m, v) overloads)",
+       m + "359", "",
+       "the upper 3x3 of preMult (v * M) or postMult (M * v) without the homogeneous divide (osg/Matrixd:665-689): "
+       "same sums as matrix_apply"},
+      {"osg::Matrixd::mult(const Matrixd&, const Matrixd&), preMult(const Matrixd&), postMult(const Matrixd&)",
+       m + "368", "",
+       "what operator*(Matrixd) calls (osg/Matrixd:399-404: r.mult(*this, m)): same code as matrix_multiply"},
+      {"osg::Matrixd::preMultRotate(const Quat& q), postMultRotate(const Quat& q)", m + "387", "",
+       "setRotate(q) then preMult/postMult (osg/Matrixd:775-791): to_matrix and matrix_multiply code"},
+      {"osg::Matrixd::operator*=(const Matrixd&)", m + "391", "", "in-place postMult: same code as matrix_multiply"},
+      {"osg::Matrixd::operator*(const Matrixd& m)", m + "399", "matrix_multiply", ""},
+      {"osg::operator*(const Vec3d& v, const Matrixd& m)", m + "798", "matrix_apply", ""},
+      {"osg::operator*(const Vec3f& v, const Matrixd& m)", m + "793", "",
+       "the Vec3f overload of operator*(Vec3d, Matrixd): preMult(Vec3f), the same products in float"},
+      {"osg::Matrixf (every rotation function of Matrixd, in float storage)", "osg/Matrixf:26", "",
+       "the float-storage twin of Matrixd with the same member functions (rotations still go through the double "
+       "osg::Quat); the backend is double"},
+      {"osg::PositionAttitudeTransform::setAttitude(const Quat&), getAttitude()",
+       "osg/PositionAttitudeTransform:50", "", "stores the quaternion in a scene-graph node: needs a scene graph"},
+      {"osg::AutoTransform::setRotation(const Quat&), getRotation()", "osg/AutoTransform:47", "",
+       "stores the quaternion in a scene-graph node: needs a scene graph"},
+      {"osgAnimation::TemplateSphericalLinearInterpolator::getValue(keyframes, time, result)",
+       "osgAnimation/Interpolator:123", "",
+       "keyframe interpolation of an animation channel by Quat::slerp (osgAnimation/Interpolator:140): same code "
+       "as interpolate[slerp], and needs a keyframe container"},
+  };
+  // One function, twelve conventions (one per valid axis triple): one entry each, so that every
+  // convention of euler_conventions() is claimed.
+  for (const EulerSequence& s : orient::all_euler_sequences) {
+    if (s.frame != orient::Frame::extrinsic) continue;
+    const std::string n(orient::name(s));
+    v.push_back({"osg::Quat::makeRotate(angle1, const Vec3d& axis1, angle2, axis2, angle3, axis3) with axes " +
+                     n.substr(n.size() - 3),
+                 q + "339", "euler.to_quat[" + n + "]", ""});
+  }
+  return v;
 }
 
 }  // namespace orientcheck::backends

@@ -4,8 +4,14 @@
 // CTest label: conformance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
@@ -24,6 +30,76 @@ using orientcheck::Mat3;
 using orientcheck::Quat;
 using orientcheck::Vec3;
 using namespace orientcheck::adapter_test;
+
+// ---- api_functions() (backend.hpp, ApiFunction) --------------------------------------------
+// The identifier an ApiFunction names: the text before its first '(' or ',' (or the whole), after
+// the last "::", without template arguments ("Ogre::Quaternion::Slerp(t, p, q)" → "Slerp").
+inline std::string api_identifier(const std::string& function) {
+  std::string s = function.substr(0, std::min(function.find('('), function.find(',')));
+  if (const std::size_t lt = s.find('<'); lt != std::string::npos && s.compare(0, 8, "operator") != 0 &&
+                                          s.find("::operator") == std::string::npos)
+    s.erase(lt, s.find('>', lt) == std::string::npos ? std::string::npos : s.find('>', lt) - lt + 1);
+  if (const std::size_t c = s.rfind("::"); c != std::string::npos) s.erase(0, c + 2);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+
+/// Every api_functions() entry names a function, a header line "path:line" under /usr/include
+/// whose text contains the function's identifier (api_identifier), and exactly one of wrapped_by
+/// and reason; every wrapped_by is a capability of library_functions(), "interpolate[<name>]" of
+/// an interpolator, or "euler.to_quat[...]" / "euler.from_quat[...]" of a convention (with a
+/// from_quat) of the backend; and every capability, interpolator and Euler convention of the
+/// backend is claimed by some entry, so that nothing the backend calls is missing from the list —
+/// except the capabilities in `composed`, which the adapter builds from functions listed under other
+/// capabilities (a q·p·q⁻¹ sandwich of the library's product and inverse).
+template <class B>
+void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
+  std::set<std::string> targets;
+  for (const auto& kv : B::library_functions()) targets.insert(kv.first);
+  if constexpr (orientcheck::HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
+  if constexpr (orientcheck::HasEuler<B>)
+    for (const auto& c : B::euler_conventions()) {
+      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
+      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
+    }
+  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, claimed;
+  for (const orientcheck::ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " at " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
+    if (!f.wrapped_by.empty()) {
+      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by \"" << f.wrapped_by << "\" is not in the backend";
+      claimed.insert(f.wrapped_by);
+    }
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const int line = std::stoi(f.header.substr(colon + 1));
+    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
+    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
+    std::string text;
+    for (int i = 1; i <= line && std::getline(in, text); ++i) {
+    }
+    // Blanks removed on both sides: OSG writes "operator * (", the list "operator*(".
+    const auto squeeze = [](std::string t) {
+      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '\t'; }), t.end());
+      return t;
+    };
+    const std::string id = squeeze(api_identifier(f.function));
+    ASSERT_FALSE(id.empty());
+    EXPECT_NE(squeeze(text).find(id), std::string::npos) << "line " << line << " reads \"" << text << "\", not \"" << id
+                                                         << "\"";
+  }
+  for (const std::string& t : targets) {
+    if (composed.count(t) == 0) {
+      EXPECT_EQ(claimed.count(t), 1U) << t << " wraps no listed function";
+    }
+  }
+  for (const std::string& c : composed) EXPECT_EQ(targets.count(c), 1U) << c << " is not a capability of the backend";
+}
 
 template <class T>
 class AssimpAdapter : public ::testing::Test {};
@@ -174,6 +250,41 @@ TYPED_TEST(AssimpAdapter, InterpolateAtZeroHalfAndOne) {
 TYPED_TEST(AssimpAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   using B = Backend<TypeParam>;
   orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
+TYPED_TEST(AssimpAdapter, TransformsAreScaleRotateTranslateMatrices) {
+  using T = TypeParam;
+  using B = Backend<T>;
+  using Tf = orientcheck::Transform<T>;
+  // 90° about z, scale 2, translation (1, 2, 3): x ↦ 2y + t (scale, then rotation, then translation).
+  const Tf a{Vec3<T>{T(1), T(2), T(3)}, about(Axis::z, pi<T>() / 2), T(2)};
+  expect_vec(B::transform_apply(a, Vec3<T>{T(1), T(0), T(0)}), Vec3<T>{T(1), T(4), T(3)});
+  expect_vec(B::transform_apply(a, Vec3<T>{T(0), T(0), T(1)}), Vec3<T>{T(1), T(2), T(5)});
+  // compose(a, b) applies b first: b = 90° about x with translation (0, 0, 1).
+  const Tf b{Vec3<T>{T(0), T(0), T(1)}, about(Axis::x, pi<T>() / 2), T(1)};
+  const Tf ab = B::transform_compose(a, b);
+  const Vec3<T> p{T(0.3), T(-1.2), T(0.5)};
+  const auto close = [](const Vec3<T>& got, const Vec3<T>& want) {
+    // 64 ε relative to |want| ≈ 6: a 4×4 product (or inverse), its decomposition and a re-assembly,
+    // each a few roundings of values up to 6.
+    const T t = T(64) * std::numeric_limits<T>::epsilon() * T(8);
+    EXPECT_NEAR(got.x, want.x, t);
+    EXPECT_NEAR(got.y, want.y, t);
+    EXPECT_NEAR(got.z, want.z, t);
+  };
+  close(B::transform_apply(ab, p), orient::apply(a, orient::apply(b, p)));
+  EXPECT_NEAR(ab.scale, T(2), T(4) * tol<T>());  // Decompose's column norm of 2·R: a few ε of 2
+  expect_same_rotation(ab.rotation, a.rotation * b.rotation);
+  const Tf ai = B::transform_inverse(a);
+  close(B::transform_apply(ai, orient::apply(a, p)), p);
+  EXPECT_NEAR(ai.scale, T(0.5), T(4) * tol<T>());  // 1/2 from the general inverse: a few ε
+  expect_same_rotation(ai.rotation, orient::conjugate(a.rotation));
+}
+
+// api_functions() (backend.hpp, ApiFunction): well formed, every wrapped_by names what the backend
+// has, every header line names the function, and every capability is claimed.
+TYPED_TEST(AssimpAdapter, ApiFunctionsAreConsistentWithTheBackend) {
+  expect_api_functions_consistent<Backend<TypeParam>>();
 }
 
 }  // namespace

@@ -8,10 +8,16 @@
 // BulletAdapterFloat and BulletAdapterDouble, each typed over its unit's btScalar.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <set>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
@@ -55,6 +61,76 @@ template <class T>
 class ORIENTCHECK_BULLET_SUITE : public ::testing::Test {};
 using Scalars = ::testing::Types<btScalar>;
 ORIENTCHECK_TYPED_TEST_SUITE(ORIENTCHECK_BULLET_SUITE, Scalars);
+
+// ---- api_functions() (backend.hpp, ApiFunction) --------------------------------------------
+// The identifier an ApiFunction names: the text before its first '(' or ',' (or the whole), after
+// the last "::", without template arguments ("Ogre::Quaternion::Slerp(t, p, q)" → "Slerp").
+inline std::string api_identifier(const std::string& function) {
+  std::string s = function.substr(0, std::min(function.find('('), function.find(',')));
+  if (const std::size_t lt = s.find('<'); lt != std::string::npos && s.compare(0, 8, "operator") != 0 &&
+                                          s.find("::operator") == std::string::npos)
+    s.erase(lt, s.find('>', lt) == std::string::npos ? std::string::npos : s.find('>', lt) - lt + 1);
+  if (const std::size_t c = s.rfind("::"); c != std::string::npos) s.erase(0, c + 2);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+
+/// Every api_functions() entry names a function, a header line "path:line" under /usr/include
+/// whose text contains the function's identifier (api_identifier), and exactly one of wrapped_by
+/// and reason; every wrapped_by is a capability of library_functions(), "interpolate[<name>]" of
+/// an interpolator, or "euler.to_quat[...]" / "euler.from_quat[...]" of a convention (with a
+/// from_quat) of the backend; and every capability, interpolator and Euler convention of the
+/// backend is claimed by some entry, so that nothing the backend calls is missing from the list —
+/// except the capabilities in `composed`, which the adapter builds from functions listed under other
+/// capabilities (a q·p·q⁻¹ sandwich of the library's product and inverse).
+template <class B>
+void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
+  std::set<std::string> targets;
+  for (const auto& kv : B::library_functions()) targets.insert(kv.first);
+  if constexpr (orientcheck::HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
+  if constexpr (orientcheck::HasEuler<B>)
+    for (const auto& c : B::euler_conventions()) {
+      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
+      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
+    }
+  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, claimed;
+  for (const orientcheck::ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " at " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
+    if (!f.wrapped_by.empty()) {
+      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by \"" << f.wrapped_by << "\" is not in the backend";
+      claimed.insert(f.wrapped_by);
+    }
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const int line = std::stoi(f.header.substr(colon + 1));
+    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
+    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
+    std::string text;
+    for (int i = 1; i <= line && std::getline(in, text); ++i) {
+    }
+    // Blanks removed on both sides: OSG writes "operator * (", the list "operator*(".
+    const auto squeeze = [](std::string t) {
+      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '\t'; }), t.end());
+      return t;
+    };
+    const std::string id = squeeze(api_identifier(f.function));
+    ASSERT_FALSE(id.empty());
+    EXPECT_NE(squeeze(text).find(id), std::string::npos) << "line " << line << " reads \"" << text << "\", not \"" << id
+                                                         << "\"";
+  }
+  for (const std::string& t : targets) {
+    if (composed.count(t) == 0) {
+      EXPECT_EQ(claimed.count(t), 1U) << t << " wraps no listed function";
+    }
+  }
+  for (const std::string& c : composed) EXPECT_EQ(targets.count(c), 1U) << c << " is not a capability of the backend";
+}
 
 /// Angles equal modulo 2π, component by component.
 template <class T>
@@ -249,6 +325,49 @@ BULLET_TEST(NearestRotationIsThePolarFactor) {
 BULLET_TEST(DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   using B = orientcheck::backends::BulletBackend<TypeParam>;
   orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
+BULLET_TEST(RotationVectorIsTheShortLogarithm) {
+  using T = TypeParam;
+  using B = orientcheck::backends::BulletBackend<T>;
+  // 90° about z: (0, 0, π/2). A few ε: 2 acos(w) at w = cos(π/4) amplifies w's rounding by 2/sin(π/4).
+  const Quat<T> z90 = about(Axis::z, pi<T>() / 2);
+  expect_vec(B::to_rotation_vector(z90), Vec3<T>{T(0), T(0), pi<T>() / 2});
+  // −q: calculateDiffAxisAngleQuaternion takes orn1.nearest(identity), so the same short vector
+  // (not 3π/2 about −z, as getAngle/getAxis of −q give).
+  expect_vec(B::to_rotation_vector(-z90), Vec3<T>{T(0), T(0), pi<T>() / 2});
+  // The identity: orn0 == orn1 exactly gives angVel = 0 (btTransformUtil.h:94-97).
+  expect_vec(B::to_rotation_vector(Quat<T>::identity()), Vec3<T>{T(0), T(0), T(0)});
+  // A generic rotation: orient's rotation vector of the same q (length < π), to 4·16 ε since its
+  // angle comes from acos (see above) and is multiplied into each component.
+  const Quat<T> g = asymmetric<T>();
+  const Vec3<T> r = B::to_rotation_vector(g), want = orient::rotation_vector_from_quat(g);
+  EXPECT_NEAR(r.x, want.x, T(4) * tol<T>());
+  EXPECT_NEAR(r.y, want.y, T(4) * tol<T>());
+  EXPECT_NEAR(r.z, want.z, T(4) * tol<T>());
+  expect_same_rotation(orient::quat_from_rotation_vector(r), g);
+}
+
+// api_functions() (backend.hpp, ApiFunction): well formed, every wrapped_by names what the backend
+// has, every header line names the function, and every capability is claimed.
+BULLET_TEST(ApiFunctionsAreConsistentWithTheBackend) {
+  using B = orientcheck::backends::BulletBackend<TypeParam>;
+  expect_api_functions_consistent<B>();
+  // The mapped functions by name (a swap of two entries would pass the generic check).
+  const auto api = B::api_functions();
+  const auto wrapped = [&api](const std::string& function) {
+    for (const auto& f : api)
+      if (f.function == function) return f.wrapped_by;
+    return std::string("(not listed)");
+  };
+  EXPECT_EQ(wrapped("btQuaternion::slerp(const btQuaternion& q, const btScalar& t)"), "interpolate[slerp]");
+  EXPECT_EQ(wrapped("quatRotate(const btQuaternion& rotation, const btVector3& v)"), "rotate");
+  EXPECT_EQ(wrapped("btMatrix3x3::setEulerZYX(eulerX, eulerY, eulerZ)"), "euler.to_quat[extrinsic xyz]");
+#if defined(BT_USE_DOUBLE_PRECISION)
+  EXPECT_EQ(wrapped("polarDecompose(const btMatrix3x3& a, btMatrix3x3& u, btMatrix3x3& h)"), "nearest_rotation");
+#else
+  EXPECT_EQ(wrapped("polarDecompose(const btMatrix3x3& a, btMatrix3x3& u, btMatrix3x3& h)"), "");
+#endif
 }
 
 }  // namespace

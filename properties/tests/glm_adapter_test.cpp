@@ -3,7 +3,14 @@
 // mapping) before the catalogue is run against glm. CTest label: conformance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
@@ -47,6 +54,94 @@ void expect_vec(const Vec3<T>& a, const Vec3<T>& b) {
 template <class T>
 void expect_same_rotation(const Quat<T>& a, const Quat<T>& b) {
   EXPECT_LE(orient::angle_between(a, b), T(64) * std::numeric_limits<T>::epsilon());
+}
+
+// ---- api_functions() inventory (backend.hpp, ApiFunction) ----------------------------------------
+// The names a wrapped_by may use: the capabilities of library_functions(), "interpolate[<name>]" of
+// each interpolator, "euler.to_quat[<name>]" / "euler.from_quat[<name>]" of each Euler convention
+// (orient::name of its sequence, " #2" for a second convention of the same sequence, as the
+// catalogue names its properties).
+template <class B>
+std::set<std::string> api_wrapper_names() {
+  std::set<std::string> names;
+  for (const auto& [capability, function] : B::library_functions()) names.insert(capability);
+  if constexpr (orientcheck::HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) names.insert("interpolate[" + m.name + "]");
+  if constexpr (orientcheck::HasEuler<B>) {
+    const auto cs = B::euler_conventions();
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      std::string n(orient::name(cs[i].sequence));
+      int same = 1;
+      for (std::size_t j = 0; j < i; ++j)
+        if (cs[j].sequence == cs[i].sequence) ++same;
+      if (same > 1) n += " #" + std::to_string(same);
+      names.insert("euler.to_quat[" + n + "]");
+      if (cs[i].from_quat) names.insert("euler.from_quat[" + n + "]");
+    }
+  }
+  return names;
+}
+/// The identifier an entry's cited header line must contain: the function's name before its
+/// argument list, first of "a / b" alternatives, without template arguments and qualification
+/// ("Eigen::QuaternionBase::slerp" -> "slerp", "glm::qua operator*(qua, qua)" -> "operator*").
+inline std::string api_key(std::string f) {
+  f = f.substr(0, f.find('('));
+  f = f.substr(0, f.find(" / "));
+  f = f.substr(0, f.find('/'));
+  std::string plain;
+  int depth = 0;
+  for (const char c : f) {
+    if (c == '<') ++depth;
+    else if (c == '>') --depth;
+    else if (depth == 0) plain += c;
+  }
+  plain.erase(plain.find_last_not_of(' ') + 1);
+  if (const std::size_t q = plain.rfind("::"); q != std::string::npos) plain.erase(0, q + 2);
+  if (const std::size_t sp = plain.rfind(' '); sp != std::string::npos) plain.erase(0, sp + 1);
+  return plain;
+}
+inline std::string without_blanks(std::string s) {
+  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c) != 0; }), s.end());
+  return s;
+}
+/// Every entry has exactly one of wrapped_by / reason; a wrapped_by names a capability of
+/// library_functions(), an interpolator or an Euler convention of B; the header "path:line" exists
+/// under /usr/include and that line names the function (api_key); no entry is listed twice; every
+/// interpolator wraps at least one listed function.
+template <class B>
+void expect_api_functions_consistent() {
+  const std::set<std::string> names = api_wrapper_names<B>();
+  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, used;
+  for (const orientcheck::ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " @ " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
+    if (!f.wrapped_by.empty()) {
+      EXPECT_EQ(names.count(f.wrapped_by), 1U) << "wrapped_by '" << f.wrapped_by << "' is no capability of the backend";
+      used.insert(f.wrapped_by);
+    }
+    EXPECT_TRUE(seen.insert(f.function + " @ " + f.header).second) << "listed twice";
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const int line = std::stoi(f.header.substr(colon + 1));
+    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
+    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
+    std::string text;
+    int read = 0;
+    while (read < line && std::getline(in, text)) ++read;
+    ASSERT_EQ(read, line) << "the header has fewer lines";
+    const std::string key = api_key(f.function);
+    ASSERT_FALSE(key.empty());
+    EXPECT_NE(without_blanks(text).find(without_blanks(key)), std::string::npos)
+        << f.header << " reads \"" << text << "\", which does not name " << key;
+  }
+  if constexpr (orientcheck::HasInterpolators<B>) {
+    for (const auto& m : B::interpolators()) {
+      EXPECT_EQ(used.count("interpolate[" + m.name + "]"), 1U) << "interpolator " << m.name << " wraps no listed function";
+    }
+  }
 }
 
 TYPED_TEST(GlmAdapter, NinetyAboutZMapsXToY) {
@@ -107,7 +202,7 @@ TYPED_TEST(GlmAdapter, EulerAnglesOfAKnownRotation) {
   const EulerAngles<T> e{{T(0.1), T(0.2), T(0.3)}};
   const Quat<T> q = about(Vec3<T>{0, 0, 1}, T(0.3)) * about(Vec3<T>{0, 1, 0}, T(0.2)) * about(Vec3<T>{1, 0, 0}, T(0.1));
   const auto cs = B::euler_conventions();
-  ASSERT_EQ(cs.size(), 13U);
+  ASSERT_EQ(cs.size(), 14U);  // eulerAngles, the 12 gtx eulerAngleABC, yawPitchRoll
   EXPECT_TRUE(cs[0].sequence == EulerSequence::extrinsic(Axis::x, Axis::y, Axis::z));
   const EulerAngles<T> got = cs[0].from_quat(q);
   for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(got[i], e[i], T(4) * tol<T>()) << i;
@@ -156,6 +251,127 @@ TYPED_TEST(GlmAdapter, SlerpMidpointIsFortyFiveDegrees) {
 TYPED_TEST(GlmAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   using B = orientcheck::backends::GlmBackend<TypeParam>;
   orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
+TYPED_TEST(GlmAdapter, YawPitchRollIsIntrinsicYXZInArgumentOrder) {
+  using T = TypeParam;
+  using B = orientcheck::backends::GlmBackend<T>;
+  const auto cs = B::euler_conventions();
+  ASSERT_EQ(cs.size(), 14U);
+  const auto& c = cs.back();
+  EXPECT_TRUE(c.sequence == EulerSequence::intrinsic(Axis::y, Axis::x, Axis::z));
+  EXPECT_FALSE(static_cast<bool>(c.from_quat));
+  // yawPitchRoll(0.4, -0.9, 1.3) = Ry(0.4)·Rx(-0.9)·Rz(1.3): yaw about y first in the product.
+  const EulerAngles<T> e{{T(0.4), T(-0.9), T(1.3)}};
+  const Quat<T> want =
+      about(Vec3<T>{0, 1, 0}, T(0.4)) * about(Vec3<T>{1, 0, 0}, T(-0.9)) * about(Vec3<T>{0, 0, 1}, T(1.3));
+  expect_same_rotation(c.to_quat(e), want);
+  // The same rotation as eulerAngleYXZ with the same angles (cs[2]): two formulas, one convention.
+  EXPECT_TRUE(cs[2].sequence == EulerSequence::intrinsic(Axis::y, Axis::x, Axis::z));
+  expect_same_rotation(c.to_quat(e), cs[2].to_quat(e));
+  // 90° of pitch alone is a quarter turn about x: y ↦ z.
+  expect_vec(B::rotate(c.to_quat(EulerAngles<T>{{T(0), half_pi<T>(), T(0)}}), Vec3<T>{0, 1, 0}), Vec3<T>{0, 0, 1});
+}
+
+TYPED_TEST(GlmAdapter, NewInterpolatorsEndpointsAndPath) {
+  using T = TypeParam;
+  using B = orientcheck::backends::GlmBackend<T>;
+  const Quat<T> id = Quat<T>::identity(), z90 = about(Vec3<T>{0, 0, 1}, half_pi<T>());
+  const Quat<T> z45 = about(Vec3<T>{0, 0, 1}, half_pi<T>() / T(2));
+  const auto ms = B::interpolators();
+  ASSERT_EQ(ms.size(), 7U);
+  for (std::size_t i = 3; i < ms.size(); ++i) {
+    const auto& m = ms[i];
+    SCOPED_TRACE(m.name);
+    expect_same_rotation(m.fn(id, z90, T(0)), id);  // t = 0 is the first argument
+    expect_same_rotation(m.fn(id, z90, T(1)), z90);
+    expect_same_rotation(m.fn(id, z90, T(0.5)), z45);
+    // Toward −z90 (p·q < 0): the short way (45° about +z) only if the method flips the sign.
+    const Quat<T> mid = m.fn(id, -z90, T(0.5));
+    if (m.traits.shortest_path) {
+      expect_same_rotation(mid, z45);
+    } else {
+      EXPECT_GT(orient::angle_between(mid, z45), T(1)) << "the long way: 135° about −z";
+    }
+  }
+  EXPECT_EQ(ms[3].name, "slerp_spin0");
+  EXPECT_TRUE(ms[3].traits.shortest_path);
+  EXPECT_EQ(ms[4].name, "shortMix");
+  EXPECT_TRUE(ms[4].traits.shortest_path);
+  EXPECT_EQ(ms[5].name, "fastMix");
+  EXPECT_FALSE(ms[5].traits.shortest_path);
+  EXPECT_TRUE(ms[5].traits.linear_blend);
+  EXPECT_EQ(ms[6].name, "squad_endpoint_controls");
+  EXPECT_FALSE(ms[6].traits.shortest_path);
+  // fastMix at t = 1/4 is nlerp, not slerp: normalize(3/4 id + 1/4 z90), angle 2·atan2(s/4, 3/4 + c/4).
+  const T c = std::cos(half_pi<T>() / T(2)), s = std::sin(half_pi<T>() / T(2));
+  const Quat<T> nl = orient::normalized(Quat<T>{T(0.75) + T(0.25) * c, T(0), T(0), T(0.25) * s});
+  expect_same_rotation(ms[5].fn(id, z90, T(0.25)), nl);
+}
+
+TYPED_TEST(GlmAdapter, MatrixInterpolationStartsAtTheFirstMatrixAndTurnsAboutTheRelativeAxis) {
+  using T = TypeParam;
+  using B = orientcheck::backends::GlmBackend<T>;
+  const Quat<T> a = about(Vec3<T>{0, 0, 1}, T(0.3)), b = about(Vec3<T>{0, 0, 1}, T(1.1));
+  const Mat3<T> ma = orient::matrix_from_quat(a), mb = orient::matrix_from_quat(b);
+  orientcheck::adapter_test::expect_matrix(B::interpolate_matrices(ma, mb, T(0)), ma);
+  // The midpoint turns about +z from a toward b (interpolate(m1, m2, δ) starts at m1; the axis of
+  // m2·m1ᵀ is +z). Its angle is not pinned here: glm's axisAngle sets the angle to π/4 whenever
+  // angleCos − 1 < 0.01 (gtx/matrix_interpolation.inl), i.e. always — a library defect for the
+  // catalogue's interpolate_matrices laws to report, not a mapping of the adapter.
+  const Quat<T> mid = orient::quat_from_matrix(B::interpolate_matrices(ma, mb, T(0.5)));
+  const orient::AxisAngle<T> aa = orient::axis_angle_from_quat(mid);
+  expect_vec(aa.axis, Vec3<T>{0, 0, 1});
+  EXPECT_GT(aa.angle, T(0.3));
+  EXPECT_LT(aa.angle, T(1.1));
+}
+
+TYPED_TEST(GlmAdapter, TransformsScaleAndRotateThenTranslateAndComposeRightFirst) {
+  using T = TypeParam;
+  using B = orientcheck::backends::GlmBackend<T>;
+  orientcheck::Transform<T> a;
+  a.translation = Vec3<T>{1, 2, 3};
+  a.rotation = about(Vec3<T>{0, 0, 1}, half_pi<T>());
+  a.scale = T(2);
+  // p ↦ s·rotate(r, p) + t: x ↦ 2y + t.
+  expect_vec(B::transform_apply(a, Vec3<T>{1, 0, 0}), Vec3<T>{1, 4, 3});
+  orientcheck::Transform<T> b;
+  b.translation = Vec3<T>{0, 0, 1};
+  b.rotation = about(Vec3<T>{1, 0, 0}, half_pi<T>());
+  b.scale = T(0.5);
+  // compose(a, b) applies b first: x ↦ (0.5, 0, 1) ↦ 2·(0, 0.5, 1) + (1, 2, 3) = (1, 3, 5).
+  const orientcheck::Transform<T> ab = B::transform_compose(a, b);
+  expect_vec(B::transform_apply(ab, Vec3<T>{1, 0, 0}), Vec3<T>{1, 3, 5});
+  // Read back by glm::decompose: rotation r_a r_b, scale s_a s_b, translation s_a r_a t_b + t_a.
+  expect_same_rotation(ab.rotation, a.rotation * b.rotation);
+  EXPECT_NEAR(ab.scale, T(1), tol<T>());
+  expect_vec(ab.translation, Vec3<T>{1, 2, 5});
+  // An asymmetric rotation survives the mat4 round trip (a transposition would invert it).
+  orientcheck::Transform<T> c;
+  c.rotation = orient::normalized(Quat<T>{T(0.9), T(0.1), T(-0.3), T(0.2)});
+  expect_same_rotation(B::transform_compose(c, orientcheck::Transform<T>{}).rotation, c.rotation);
+  const orientcheck::Transform<T> ai = B::transform_inverse(a);
+  expect_vec(B::transform_apply(ai, Vec3<T>{1, 4, 3}), Vec3<T>{1, 0, 0});
+  EXPECT_NEAR(ai.scale, T(0.5), tol<T>());
+  expect_same_rotation(ai.rotation, orient::conjugate(a.rotation));
+}
+
+TYPED_TEST(GlmAdapter, ApiFunctionsAreWrappedOrGiveAReason) {
+  expect_api_functions_consistent<orientcheck::backends::GlmBackend<TypeParam>>();
+}
+
+TYPED_TEST(GlmAdapter, MatrixLerpIsElementwiseFromTheFirstMatrix) {
+  using T = TypeParam;
+  using B = orientcheck::backends::GlmBackend<T>;
+  const Mat3<T> ma = orient::matrix_from_quat(orient::normalized(Quat<T>{T(0.9), T(0.1), T(-0.3), T(0.2)}));
+  const Mat3<T> mb = orient::matrix_from_quat(about(Vec3<T>{0, 0, 1}, half_pi<T>()));
+  orientcheck::adapter_test::expect_matrix(B::lerp_matrices(ma, mb, T(0)), ma);
+  orientcheck::adapter_test::expect_matrix(B::lerp_matrices(ma, mb, T(1)), mb);
+  // t = 1/4: 3/4 of a plus 1/4 of b entry by entry (row-major orient and column-major glm kept apart).
+  Mat3<T> want;
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) want.m[r][c] = T(0.75) * ma.m[r][c] + T(0.25) * mb.m[r][c];
+  orientcheck::adapter_test::expect_matrix(B::lerp_matrices(ma, mb, T(0.25)), want);
 }
 
 }  // namespace

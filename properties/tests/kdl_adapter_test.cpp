@@ -6,9 +6,14 @@
 // adapter's. CTest label: conformance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 #include <type_traits>
 
 #include <orient/euler.hpp>
@@ -27,6 +32,76 @@ using orientcheck::Mat3;
 using orientcheck::Quat;
 using orientcheck::Vec3;
 using namespace orientcheck::adapter_test;
+
+// ---- api_functions() (backend.hpp, ApiFunction) --------------------------------------------
+// The identifier an ApiFunction names: the text before its first '(' or ',' (or the whole), after
+// the last "::", without template arguments ("Ogre::Quaternion::Slerp(t, p, q)" → "Slerp").
+inline std::string api_identifier(const std::string& function) {
+  std::string s = function.substr(0, std::min(function.find('('), function.find(',')));
+  if (const std::size_t lt = s.find('<'); lt != std::string::npos && s.compare(0, 8, "operator") != 0 &&
+                                          s.find("::operator") == std::string::npos)
+    s.erase(lt, s.find('>', lt) == std::string::npos ? std::string::npos : s.find('>', lt) - lt + 1);
+  if (const std::size_t c = s.rfind("::"); c != std::string::npos) s.erase(0, c + 2);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+
+/// Every api_functions() entry names a function, a header line "path:line" under /usr/include
+/// whose text contains the function's identifier (api_identifier), and exactly one of wrapped_by
+/// and reason; every wrapped_by is a capability of library_functions(), "interpolate[<name>]" of
+/// an interpolator, or "euler.to_quat[...]" / "euler.from_quat[...]" of a convention (with a
+/// from_quat) of the backend; and every capability, interpolator and Euler convention of the
+/// backend is claimed by some entry, so that nothing the backend calls is missing from the list —
+/// except the capabilities in `composed`, which the adapter builds from functions listed under other
+/// capabilities (a q·p·q⁻¹ sandwich of the library's product and inverse).
+template <class B>
+void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
+  std::set<std::string> targets;
+  for (const auto& kv : B::library_functions()) targets.insert(kv.first);
+  if constexpr (orientcheck::HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
+  if constexpr (orientcheck::HasEuler<B>)
+    for (const auto& c : B::euler_conventions()) {
+      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
+      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
+    }
+  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, claimed;
+  for (const orientcheck::ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " at " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
+    if (!f.wrapped_by.empty()) {
+      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by \"" << f.wrapped_by << "\" is not in the backend";
+      claimed.insert(f.wrapped_by);
+    }
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const int line = std::stoi(f.header.substr(colon + 1));
+    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
+    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
+    std::string text;
+    for (int i = 1; i <= line && std::getline(in, text); ++i) {
+    }
+    // Blanks removed on both sides: OSG writes "operator * (", the list "operator*(".
+    const auto squeeze = [](std::string t) {
+      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '\t'; }), t.end());
+      return t;
+    };
+    const std::string id = squeeze(api_identifier(f.function));
+    ASSERT_FALSE(id.empty());
+    EXPECT_NE(squeeze(text).find(id), std::string::npos) << "line " << line << " reads \"" << text << "\", not \"" << id
+                                                         << "\"";
+  }
+  for (const std::string& t : targets) {
+    if (composed.count(t) == 0) {
+      EXPECT_EQ(claimed.count(t), 1U) << t << " wraps no listed function";
+    }
+  }
+  for (const std::string& c : composed) EXPECT_EQ(targets.count(c), 1U) << c << " is not a capability of the backend";
+}
 
 template <class T>
 class KdlAdapter : public ::testing::Test {};
@@ -223,6 +298,31 @@ TYPED_TEST(KdlAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
 // probe. Whether KDL keeps it is the catalogue's law, not this test's.
 TYPED_TEST(KdlAdapter, DeclaredBadInputIsQuotedAndProbed) {
   orientcheck::adapter_test::expect_declared_bad_input_well_formed<B>();
+}
+
+// The api_functions() reasons for diff and addDelta (kdl.hpp): from the identity they are the
+// mapped GetRot and Rot(Vector) with extra matrix products, so they agree to a few ε.
+TYPED_TEST(KdlAdapter, DiffAndAddDeltaFromTheIdentityAreGetRotAndRot) {
+  const Quat<double> q = asymmetric<double>();
+  const KDL::Rotation rq = orientcheck::backends::kdl_detail::to_kdl(q);
+  const KDL::Vector d = KDL::diff(KDL::Rotation::Identity(), rq), g = rq.GetRot();
+  // 4·16 ε: the products with the identity and the division by dt = 1 are exact, so both sides are
+  // GetRot / Rot of the same matrix or vector; the margin only covers a reassociated product.
+  EXPECT_NEAR(d.x(), g.x(), 4 * tol<double>());
+  EXPECT_NEAR(d.y(), g.y(), 4 * tol<double>());
+  EXPECT_NEAR(d.z(), g.z(), 4 * tol<double>());
+  const KDL::Vector v(0.3, -0.7, 0.4);
+  const KDL::Rotation a = KDL::addDelta(KDL::Rotation::Identity(), v), b = KDL::Rot(v);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a(i, j), b(i, j), 4 * tol<double>()) << i << "," << j;  // as above
+}
+
+// api_functions() (backend.hpp, ApiFunction): well formed, every wrapped_by names what the backend
+// has, every header line names the function, and every capability is claimed.
+TYPED_TEST(KdlAdapter, ApiFunctionsAreConsistentWithTheBackend) {
+  // rotate is Rotation::Quaternion then Rotation::operator*(Vector), listed under to_matrix and
+  // matrix_apply.
+  expect_api_functions_consistent<B>({"rotate"});
 }
 
 }  // namespace

@@ -6,8 +6,14 @@
 // not the adapter's. CTest label: conformance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
@@ -26,6 +32,76 @@ using orientcheck::Mat3;
 using orientcheck::Quat;
 using orientcheck::Vec3;
 using namespace orientcheck::adapter_test;
+
+// ---- api_functions() (backend.hpp, ApiFunction) --------------------------------------------
+// The identifier an ApiFunction names: the text before its first '(' or ',' (or the whole), after
+// the last "::", without template arguments ("Ogre::Quaternion::Slerp(t, p, q)" → "Slerp").
+inline std::string api_identifier(const std::string& function) {
+  std::string s = function.substr(0, std::min(function.find('('), function.find(',')));
+  if (const std::size_t lt = s.find('<'); lt != std::string::npos && s.compare(0, 8, "operator") != 0 &&
+                                          s.find("::operator") == std::string::npos)
+    s.erase(lt, s.find('>', lt) == std::string::npos ? std::string::npos : s.find('>', lt) - lt + 1);
+  if (const std::size_t c = s.rfind("::"); c != std::string::npos) s.erase(0, c + 2);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+
+/// Every api_functions() entry names a function, a header line "path:line" under /usr/include
+/// whose text contains the function's identifier (api_identifier), and exactly one of wrapped_by
+/// and reason; every wrapped_by is a capability of library_functions(), "interpolate[<name>]" of
+/// an interpolator, or "euler.to_quat[...]" / "euler.from_quat[...]" of a convention (with a
+/// from_quat) of the backend; and every capability, interpolator and Euler convention of the
+/// backend is claimed by some entry, so that nothing the backend calls is missing from the list —
+/// except the capabilities in `composed`, which the adapter builds from functions listed under other
+/// capabilities (a q·p·q⁻¹ sandwich of the library's product and inverse).
+template <class B>
+void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
+  std::set<std::string> targets;
+  for (const auto& kv : B::library_functions()) targets.insert(kv.first);
+  if constexpr (orientcheck::HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
+  if constexpr (orientcheck::HasEuler<B>)
+    for (const auto& c : B::euler_conventions()) {
+      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
+      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
+    }
+  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, claimed;
+  for (const orientcheck::ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " at " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
+    if (!f.wrapped_by.empty()) {
+      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by \"" << f.wrapped_by << "\" is not in the backend";
+      claimed.insert(f.wrapped_by);
+    }
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const int line = std::stoi(f.header.substr(colon + 1));
+    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
+    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
+    std::string text;
+    for (int i = 1; i <= line && std::getline(in, text); ++i) {
+    }
+    // Blanks removed on both sides: OSG writes "operator * (", the list "operator*(".
+    const auto squeeze = [](std::string t) {
+      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '\t'; }), t.end());
+      return t;
+    };
+    const std::string id = squeeze(api_identifier(f.function));
+    ASSERT_FALSE(id.empty());
+    EXPECT_NE(squeeze(text).find(id), std::string::npos) << "line " << line << " reads \"" << text << "\", not \"" << id
+                                                         << "\"";
+  }
+  for (const std::string& t : targets) {
+    if (composed.count(t) == 0) {
+      EXPECT_EQ(claimed.count(t), 1U) << t << " wraps no listed function";
+    }
+  }
+  for (const std::string& c : composed) EXPECT_EQ(targets.count(c), 1U) << c << " is not a capability of the backend";
+}
 
 template <class T>
 class OgreAdapter : public ::testing::Test {};
@@ -233,7 +309,7 @@ TYPED_TEST(OgreAdapter, EveryInterpolatorAtZeroHalfOne) {
   using T = TypeParam;
   using B = orientcheck::backends::OgreBackend<T>;
   const auto ms = B::interpolators();
-  ASSERT_EQ(ms.size(), 5u);
+  ASSERT_EQ(ms.size(), 6u);
   EXPECT_EQ(ms[0].name, "slerp");
   EXPECT_FALSE(ms[0].traits.shortest_path);  // Slerp's default shortestPath = false
   EXPECT_EQ(ms[1].name, "slerp_shortest");
@@ -242,14 +318,54 @@ TYPED_TEST(OgreAdapter, EveryInterpolatorAtZeroHalfOne) {
   EXPECT_FALSE(ms[2].traits.shortest_path);  // nlerp's default shortestPath = false
   EXPECT_EQ(ms[3].name, "nlerp_shortest");
   EXPECT_TRUE(ms[3].traits.shortest_path);
-  EXPECT_EQ(ms[4].name, "slerp_extra_spins_0");
-  EXPECT_FALSE(ms[4].traits.shortest_path);
+  EXPECT_EQ(ms[4].name, "squad_endpoint_controls");
+  EXPECT_FALSE(ms[4].traits.shortest_path);  // Squad's default shortestPath = false
+  EXPECT_EQ(ms[5].name, "slerp_extra_spins_0");
+  EXPECT_FALSE(ms[5].traits.shortest_path);
   for (const auto& m : ms) check_interpolator<T>(m);
   // The nlerps are not slerp: at t = 1/4 on the 90° pair they lag behind 22.5° (a linear blend
   // is slow at the ends and fast in the middle); Slerp is on time.
   const Quat<T> id = Quat<T>::identity(), z90 = about(Axis::z, pi<T>() / 2);
   EXPECT_LT(orient::angle_between(ms[2].fn(id, z90, T(0.25)), id), pi<T>() / 8 - T(1e-3));
   expect_quat(ms[0].fn(id, z90, T(0.25)), about(Axis::z, pi<T>() / 8));
+  // Squad with endpoint controls is Slerp along the given sign at every t, not only at 0, 1/2, 1:
+  // on an asymmetric pair at t = 0.3 (where 2t(1 − t) = 0.42, so a wrong reduction would show), and
+  // toward −q (the long way, as Slerp's default).
+  const Quat<T> p = asymmetric<T>(), q = orient::normalized(Quat<T>{T(0.2), T(-0.5), T(0.7), T(0.4)});
+  expect_quat(ms[4].fn(p, q, T(0.3)), ms[0].fn(p, q, T(0.3)));
+  expect_quat(ms[4].fn(p, -q, T(0.3)), ms[0].fn(p, -q, T(0.3)));
+  expect_quat(ms[4].fn(id, z90, T(0.25)), about(Axis::z, pi<T>() / 8));
+}
+
+TYPED_TEST(OgreAdapter, TransformsAreAffine3ScaleRotateTranslate) {
+  using T = TypeParam;
+  using B = orientcheck::backends::OgreBackend<T>;
+  using Tf = orientcheck::Transform<T>;
+  // 90° about z, scale 2, translation (1, 2, 3): x ↦ 2y + t, the scale before the rotation and the
+  // translation last (makeTransform's "scale, rotate, translation").
+  const Tf a{Vec3<T>{T(1), T(2), T(3)}, about(Axis::z, pi<T>() / 2), T(2)};
+  expect_vec(B::transform_apply(a, Vec3<T>{T(1), T(0), T(0)}), Vec3<T>{T(1), T(4), T(3)});
+  expect_vec(B::transform_apply(a, Vec3<T>{T(0), T(0), T(1)}), Vec3<T>{T(1), T(2), T(5)});
+  // compose(a, b) applies b first: b = 90° about x with translation (0, 0, 1).
+  const Tf b{Vec3<T>{T(0), T(0), T(1)}, about(Axis::x, pi<T>() / 2), T(1)};
+  const Tf ab = B::transform_compose(a, b);
+  const Vec3<T> p{T(0.3), T(-1.2), T(0.5)};
+  const auto close = [](const Vec3<T>& got, const Vec3<T>& want) {
+    // 64 ε relative to |want| ≈ 6: the 3×4 product, its QDU decomposition and a re-assembly, each
+    // a few roundings in float of values up to 6.
+    const T t = T(64) * std::numeric_limits<T>::epsilon() * T(8);
+    EXPECT_NEAR(got.x, want.x, t);
+    EXPECT_NEAR(got.y, want.y, t);
+    EXPECT_NEAR(got.z, want.z, t);
+  };
+  close(B::transform_apply(ab, p), orient::apply(a, orient::apply(b, p)));
+  EXPECT_NEAR(ab.scale, T(2), T(4) * tol<T>());  // decomposition's column norm of 2·R: a few ε of 2
+  expect_same_rotation(ab.rotation, a.rotation * b.rotation);
+  // The inverse undoes a: inverse(a) applied to apply(a, p) is p.
+  const Tf ai = B::transform_inverse(a);
+  close(B::transform_apply(ai, orient::apply(a, p)), p);
+  EXPECT_NEAR(ai.scale, T(0.5), T(4) * tol<T>());  // 1/2, a few ε
+  expect_same_rotation(ai.rotation, orient::conjugate(a.rotation));
 }
 
 // Each declared convention (backend.hpp, DeclaredConvention) has a known key, a statement, and
@@ -257,6 +373,39 @@ TYPED_TEST(OgreAdapter, EveryInterpolatorAtZeroHalfOne) {
 TYPED_TEST(OgreAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   using B = orientcheck::backends::OgreBackend<TypeParam>;
   orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
+// api_functions() (backend.hpp, ApiFunction): well formed, every wrapped_by names what the backend
+// has, every header line names the function, and every capability is claimed.
+TYPED_TEST(OgreAdapter, ApiFunctionsAreConsistentWithTheBackend) {
+  using B = orientcheck::backends::OgreBackend<TypeParam>;
+  // rotate_sandwich is o * (0, p) * o.Inverse() with operator*(Quaternion) and Inverse(), listed
+  // under multiply and inverse.
+  expect_api_functions_consistent<B>({"rotate_sandwich"});
+}
+
+// The api_functions() reasons of the second functions (ogre.hpp): FromAxes is FromRotationMatrix of
+// the matrix with those columns and ToAxes gives ToRotationMatrix's columns, exactly (EXPECT_EQ),
+// both compiled in libOgreMain; the xAxis/yAxis/zAxis columns agree to 16 ε (separate formulas).
+TYPED_TEST(OgreAdapter, AxesFunctionsAreTheMatrixFunctions) {
+  const Ogre::Quaternion q = orientcheck::backends::ogre_detail::to_ogre(asymmetric<float>());
+  Ogre::Matrix3 m;
+  q.ToRotationMatrix(m);
+  Ogre::Quaternion from_axes, from_matrix;
+  from_axes.FromAxes(m.GetColumn(0), m.GetColumn(1), m.GetColumn(2));
+  from_matrix.FromRotationMatrix(m);
+  EXPECT_EQ(from_axes.w, from_matrix.w);
+  EXPECT_EQ(from_axes.x, from_matrix.x);
+  EXPECT_EQ(from_axes.y, from_matrix.y);
+  EXPECT_EQ(from_axes.z, from_matrix.z);
+  Ogre::Vector3 ax, ay, az;
+  q.ToAxes(ax, ay, az);
+  const Ogre::Vector3 cols[3] = {ax, ay, az}, direct[3] = {q.xAxis(), q.yAxis(), q.zAxis()};
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t r = 0; r < 3; ++r) {
+      EXPECT_EQ(cols[c][r], m[r][c]) << r << "," << c;
+      EXPECT_NEAR(direct[c][r], m[r][c], tol<float>()) << r << "," << c;
+    }
 }
 
 }  // namespace

@@ -5,10 +5,17 @@
 // so that a property failure against OSG is OSG's and not the adapter's. CTest label: conformance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
+#include <orient/nearest_rotation.hpp>
 #include <orient/quat.hpp>
 #include <orient/quat_matrix.hpp>
 
@@ -24,6 +31,76 @@ using orientcheck::Mat3;
 using orientcheck::Quat;
 using orientcheck::Vec3;
 using namespace orientcheck::adapter_test;
+
+// ---- api_functions() (backend.hpp, ApiFunction) --------------------------------------------
+// The identifier an ApiFunction names: the text before its first '(' or ',' (or the whole), after
+// the last "::", without template arguments ("Ogre::Quaternion::Slerp(t, p, q)" → "Slerp").
+inline std::string api_identifier(const std::string& function) {
+  std::string s = function.substr(0, std::min(function.find('('), function.find(',')));
+  if (const std::size_t lt = s.find('<'); lt != std::string::npos && s.compare(0, 8, "operator") != 0 &&
+                                          s.find("::operator") == std::string::npos)
+    s.erase(lt, s.find('>', lt) == std::string::npos ? std::string::npos : s.find('>', lt) - lt + 1);
+  if (const std::size_t c = s.rfind("::"); c != std::string::npos) s.erase(0, c + 2);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+
+/// Every api_functions() entry names a function, a header line "path:line" under /usr/include
+/// whose text contains the function's identifier (api_identifier), and exactly one of wrapped_by
+/// and reason; every wrapped_by is a capability of library_functions(), "interpolate[<name>]" of
+/// an interpolator, or "euler.to_quat[...]" / "euler.from_quat[...]" of a convention (with a
+/// from_quat) of the backend; and every capability, interpolator and Euler convention of the
+/// backend is claimed by some entry, so that nothing the backend calls is missing from the list —
+/// except the capabilities in `composed`, which the adapter builds from functions listed under other
+/// capabilities (a q·p·q⁻¹ sandwich of the library's product and inverse).
+template <class B>
+void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
+  std::set<std::string> targets;
+  for (const auto& kv : B::library_functions()) targets.insert(kv.first);
+  if constexpr (orientcheck::HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
+  if constexpr (orientcheck::HasEuler<B>)
+    for (const auto& c : B::euler_conventions()) {
+      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
+      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
+    }
+  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, claimed;
+  for (const orientcheck::ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " at " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
+    if (!f.wrapped_by.empty()) {
+      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by \"" << f.wrapped_by << "\" is not in the backend";
+      claimed.insert(f.wrapped_by);
+    }
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const int line = std::stoi(f.header.substr(colon + 1));
+    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
+    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
+    std::string text;
+    for (int i = 1; i <= line && std::getline(in, text); ++i) {
+    }
+    // Blanks removed on both sides: OSG writes "operator * (", the list "operator*(".
+    const auto squeeze = [](std::string t) {
+      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '\t'; }), t.end());
+      return t;
+    };
+    const std::string id = squeeze(api_identifier(f.function));
+    ASSERT_FALSE(id.empty());
+    EXPECT_NE(squeeze(text).find(id), std::string::npos) << "line " << line << " reads \"" << text << "\", not \"" << id
+                                                         << "\"";
+  }
+  for (const std::string& t : targets) {
+    if (composed.count(t) == 0) {
+      EXPECT_EQ(claimed.count(t), 1U) << t << " wraps no listed function";
+    }
+  }
+  for (const std::string& c : composed) EXPECT_EQ(targets.count(c), 1U) << c << " is not a capability of the backend";
+}
 
 template <class T>
 class OsgAdapter : public ::testing::Test {};
@@ -193,6 +270,91 @@ TYPED_TEST(OsgAdapter, SlerpEndpointsMidpointAndShortestPath) {
 TYPED_TEST(OsgAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   using B = orientcheck::backends::OsgBackend<TypeParam>;
   orientcheck::adapter_test::expect_declared_conventions_well_formed(B::declared_conventions());
+}
+
+TYPED_TEST(OsgAdapter, NearestRotationIsThePolarFactorOfDecompose) {
+  using T = TypeParam;
+  using B = orientcheck::backends::OsgBackend<T>;
+  // A rotation is its own nearest rotation.
+  const Mat3<T> r = orient::matrix_from_quat(asymmetric<T>());
+  expect_matrix(B::nearest_rotation(r), r);
+  // R·(I + S) with S symmetric (I + S positive definite) is a polar decomposition: the rotation
+  // is R. A missing transposition in the adapter would give the polar factor of (I + S)·R^T...
+  // transposed, i.e. a different matrix.
+  const Mat3<T> s = Mat3<T>::from_rows({T(1.1), T(0.2), T(0)}, {T(0.2), T(0.9), T(0.1)}, {T(0), T(0.1), T(1.3)});
+  expect_matrix(B::nearest_rotation(r * s), r);
+  // A general matrix of positive determinant: orient's nearest rotation (Bar-Itzhack), to 64 ε per
+  // entry (two different polar solvers on a matrix with singular values 1.4 ... 4.1, whose polar
+  // factor is conditioned by 2/(s2 + s3) < 1).
+  const Mat3<T> g = Mat3<T>::from_rows({T(1), T(2), T(3)}, {T(-1), T(0.5), T(2)}, {T(0.3), T(-2), T(1)});
+  const Mat3<T> got = B::nearest_rotation(g), want = orient::nearest_rotation(g);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_NEAR(got.m[i][j], want.m[i][j], T(4) * tol<T>()) << i << "," << j;
+}
+
+// The api_functions() reasons "same code, checked bit for bit" (osg.hpp): the Matrixd forms of
+// makeRotate and Quat::set/get give exactly (EXPECT_EQ) what the Quat function followed by
+// Matrixd::makeRotate(Quat) / getRotate() gives.
+TYPED_TEST(OsgAdapter, MatrixFormsAreTheQuatFunctions) {
+  const auto same = [](const osg::Matrixd& a, const osg::Matrixd& b) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) EXPECT_EQ(a(i, j), b(i, j)) << i << "," << j;
+  };
+  const osg::Vec3d axis(0.3, -0.5, 0.8), v1(1, 2, 3), v2(-1, 0.5, 2);
+  osg::Quat q;
+  osg::Matrixd a, b;
+  a.makeRotate(0.7, axis);
+  q.makeRotate(0.7, axis);
+  b.makeRotate(q);
+  same(a, b);
+  a.makeRotate(0.3, osg::Vec3d(1, 0, 0), -0.5, osg::Vec3d(0, 1, 0), 0.7, osg::Vec3d(0, 0, 1));
+  q.makeRotate(0.3, osg::Vec3d(1, 0, 0), -0.5, osg::Vec3d(0, 1, 0), 0.7, osg::Vec3d(0, 0, 1));
+  b.makeRotate(q);
+  same(a, b);
+  a.makeRotate(v1, v2);
+  q.makeRotate(v1, v2);
+  b.makeRotate(q);
+  same(a, b);
+  osg::Matrixd g;
+  q.get(g);
+  same(g, b);
+  // makeRotate(Quat) is makeIdentity + setRotate(Quat) (Matrixd::setRotate's api_functions() entry).
+  osg::Matrixd id_then_set;
+  id_then_set.makeIdentity();
+  id_then_set.setRotate(q);
+  same(id_then_set, b);
+  // The scalar-axis overloads are the Vec3d ones.
+  osg::Quat qs, qv;
+  qs.makeRotate(0.7, 0.3, -0.5, 0.8);
+  qv.makeRotate(0.7, axis);
+  EXPECT_EQ(qs.x(), qv.x());
+  EXPECT_EQ(qs.y(), qv.y());
+  EXPECT_EQ(qs.z(), qv.z());
+  EXPECT_EQ(qs.w(), qv.w());
+  double angle_s = 0, ax = 0, ay = 0, az = 0, angle_v = 0;
+  osg::Vec3d axis_v;
+  qv.getRotate(angle_s, ax, ay, az);
+  qv.getRotate(angle_v, axis_v);
+  EXPECT_EQ(angle_s, angle_v);
+  EXPECT_EQ(ax, axis_v.x());
+  EXPECT_EQ(ay, axis_v.y());
+  EXPECT_EQ(az, axis_v.z());
+  osg::Quat s;
+  s.set(b);
+  const osg::Quat r = b.getRotate();
+  EXPECT_EQ(s.x(), r.x());
+  EXPECT_EQ(s.y(), r.y());
+  EXPECT_EQ(s.z(), r.z());
+  EXPECT_EQ(s.w(), r.w());
+}
+
+// api_functions() (backend.hpp, ApiFunction): well formed, every wrapped_by names what the backend
+// has, every header line names the function, and every capability is claimed.
+TYPED_TEST(OsgAdapter, ApiFunctionsAreConsistentWithTheBackend) {
+  using B = orientcheck::backends::OsgBackend<TypeParam>;
+  // rotate_sandwich is q^-1 * (p * q) with Quat::operator* and Quat::inverse(), listed under
+  // multiply and inverse.
+  expect_api_functions_consistent<B>({"rotate_sandwich"});
 }
 
 }  // namespace
