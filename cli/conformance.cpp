@@ -760,7 +760,7 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
        "transform decomposition), as its adapter lists it (`api_functions()` in `properties/backends/<library>.hpp`): "
        "*wrapped* functions are called by the laws through a capability; the others are listed with the reason no law "
        "checks them (in `conformance.json`, `libraries[].api_functions`).\n\n"
-       "| library | precisions | wrapped / listed | capabilities | not wrapped (reason) |\n|---|---|---:|---:|---|\n";
+       "| library | precisions | wrapped / listed | capabilities |\n|---|---|---:|---:|\n";
   std::vector<std::string> seen;
   for (const Backend& b : backends) {
     if (std::find(seen.begin(), seen.end(), b.library) != seen.end()) continue;
@@ -770,15 +770,23 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
       if (o2.library == b.library) precisions += (precisions.empty() ? "" : ", ") + o2.precision;
     s << "| " << b.library << (b.baseline ? " (baseline)" : "") << " | " << precisions << " | ";
     if (!b.has_api_functions) {
-      s << "not inventoried | " << b.capabilities.size() << " | — |\n";
+      s << "not inventoried | " << b.capabilities.size() << " |\n";
       continue;
     }
     const Coverage c = coverage_of(b);
-    s << c.wrapped << " / " << c.listed << " | " << b.capabilities.size() << " | ";
-    std::string left;
+    s << c.wrapped << " / " << c.listed << " | " << b.capabilities.size() << " |\n";
+  }
+  // The functions not wrapped, with their reasons, per library (folded: they are long lists).
+  seen.clear();
+  for (const Backend& b : backends) {
+    if (!b.has_api_functions || std::find(seen.begin(), seen.end(), b.library) != seen.end()) continue;
+    seen.push_back(b.library);
+    const Coverage c = coverage_of(b);
+    s << "\n<details><summary>" << b.library << ": " << (c.listed - c.wrapped) << " of " << c.listed
+      << " functions not wrapped, and why</summary>\n\n";
     for (const ApiFunction& f : b.api_functions)
-      if (f.wrapped_by.empty()) left += (left.empty() ? "" : "; ") + ("`" + md_escape(f.function) + "` (" + md_escape(f.reason) + ")");
-    s << (left.empty() ? "none" : left) << " |\n";
+      if (f.wrapped_by.empty()) s << "- `" << md_escape(f.function) << "` (" << f.header << "): " << md_escape(f.reason) << "\n";
+    s << "\n</details>\n";
   }
   if (const auto skipped = skipped_backends(); !skipped.empty()) {
     s << "\nNot built (their library was not found when this binary was configured; `scripts/setup` installs them):";
