@@ -28,9 +28,12 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 
+#include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <sys/resource.h>
@@ -102,6 +105,192 @@ struct Result {
   const TraceEntry* worst_entry() const { return worst < 0 ? nullptr : &evidence[static_cast<std::size_t>(worst)]; }
   ErrorKind kind() const { return worst_entry() ? worst_entry()->kind : ErrorKind::agrees; }
   bool attributed() const { return kind() != ErrorKind::agrees || !search.by_function.empty(); }
+};
+
+/// A law's Result as bytes, for the crash isolation below: the child process that ran the law
+/// sends its Result back whole, so the parent does not run the law a second time. The encoding is
+/// exact (doubles as their 8 bytes, NaN and ±0 included; strings length-prefixed) and private to
+/// one process and its fork, so it needs no version or byte-order mark. The backend pointer and
+/// the entries' `retry` closures are not sent: the parent knows the backend, and `retry` is used
+/// only by the worst-case search, which has finished inside run_one.
+class ResultWriter {
+ public:
+  std::string bytes;
+  void put(std::uint64_t v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void put(double v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void put(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    bytes += s;
+  }
+  void put_int(long long v) { put(static_cast<std::uint64_t>(v)); }
+  void put(const TraceEntry& e) {
+    for (const std::string* s : {&e.capability, &e.functions, &e.inputs, &e.observed, &e.expected, &e.measure}) put(*s);
+    put(e.error);
+    put(e.error_eps);
+    put_int(static_cast<int>(e.kind));
+    put(e.note);
+    put(e.convention);
+    put_int(e.representation ? 1 : 0);
+    put_int(static_cast<int>(e.input_class));
+    put(e.input_reason);
+  }
+  void put(const Result& r) {
+    put(r.property);
+    put(r.law);
+    put(r.tolerance);
+    put_int(static_cast<int>(r.status));
+    put_int(r.cases);
+    put(r.message);
+    put(static_cast<std::uint64_t>(r.counterexample.size()));
+    for (const auto& [type, value] : r.counterexample) {
+      put(type);
+      put(value);
+    }
+    put(r.reproduce);
+    put(static_cast<std::uint64_t>(r.functions.size()));
+    for (const std::string& f : r.functions) put(f);
+    put(static_cast<std::uint64_t>(r.evidence.size()));
+    for (const TraceEntry& e : r.evidence) put(e);
+    put_int(r.worst);
+    put_int(r.expected_to_fail ? 1 : 0);
+    put_int(r.search.cases_run);
+    put_int(r.search.failing_cases);
+    put_int(r.search.not_attributed);
+    put(static_cast<std::uint64_t>(r.search.by_function.size()));
+    for (const auto& [key, fw] : r.search.by_function) {
+      put(std::get<0>(key));
+      put_int(std::get<1>(key));
+      put_int(std::get<2>(key));
+      put(fw.worst);
+      put(fw.worst_random);
+      put_int(fw.failing_cases);
+      put_int(fw.climb_evaluations);
+      put_int(fw.climb_improvements);
+    }
+    put(static_cast<std::uint64_t>(r.search.reasons.size()));
+    for (const auto& [key, reasons] : r.search.reasons) {
+      put(std::get<0>(key));
+      put_int(std::get<1>(key) ? 1 : 0);
+      put_int(std::get<2>(key));
+      put(static_cast<std::uint64_t>(reasons.size()));
+      for (const auto& [reason, n] : reasons) {
+        put(reason);
+        put_int(n);
+      }
+    }
+    put(r.crashed);
+  }
+};
+
+/// Reads what ResultWriter wrote; any shortfall or trailing byte is an error (ok() false), never a
+/// partly filled Result taken for a whole one.
+class ResultReader {
+ public:
+  explicit ResultReader(std::string_view bytes) : in_(bytes) {}
+  bool ok() const { return ok_ && pos_ == in_.size(); }
+
+  Result result(const Backend& b) {
+    Result r;
+    r.backend = &b;
+    r.property = str();
+    r.law = str();
+    r.tolerance = str();
+    r.status = static_cast<Status>(integer());
+    r.cases = static_cast<int>(integer());
+    r.message = str();
+    for (std::uint64_t n = count(); n > 0 && ok_; --n) {
+      std::string type = str();
+      r.counterexample.emplace_back(std::move(type), str());
+    }
+    r.reproduce = str();
+    for (std::uint64_t n = count(); n > 0 && ok_; --n) r.functions.push_back(str());
+    for (std::uint64_t n = count(); n > 0 && ok_; --n) r.evidence.push_back(entry());
+    r.worst = static_cast<int>(integer());
+    if (r.worst >= static_cast<long long>(r.evidence.size())) ok_ = false;
+    r.expected_to_fail = integer() != 0;
+    r.search.cases_run = static_cast<int>(integer());
+    r.search.failing_cases = static_cast<int>(integer());
+    r.search.not_attributed = static_cast<int>(integer());
+    for (std::uint64_t n = count(); n > 0 && ok_; --n) {
+      std::string capability = str();
+      const int input_class = static_cast<int>(integer());
+      const int category = static_cast<int>(integer());
+      FunctionWorst fw;
+      fw.worst = entry();
+      fw.worst_random = entry();
+      fw.failing_cases = static_cast<int>(integer());
+      fw.climb_evaluations = static_cast<int>(integer());
+      fw.climb_improvements = static_cast<int>(integer());
+      r.search.by_function.emplace(std::make_tuple(std::move(capability), input_class, category), std::move(fw));
+    }
+    for (std::uint64_t n = count(); n > 0 && ok_; --n) {
+      std::string capability = str();
+      const bool extreme = integer() != 0;
+      const int category = static_cast<int>(integer());
+      std::map<std::string, int> reasons;
+      for (std::uint64_t m = count(); m > 0 && ok_; --m) {
+        std::string reason = str();
+        reasons.emplace(std::move(reason), static_cast<int>(integer()));
+      }
+      r.search.reasons.emplace(std::make_tuple(std::move(capability), extreme, category), std::move(reasons));
+    }
+    r.crashed = str();
+    return r;
+  }
+
+ private:
+  std::string_view in_;
+  std::size_t pos_ = 0;
+  bool ok_ = true;
+
+  std::uint64_t word() {
+    std::uint64_t v = 0;
+    if (!ok_ || in_.size() - pos_ < sizeof v) {
+      ok_ = false;
+      return 0;
+    }
+    std::memcpy(&v, in_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return v;
+  }
+  long long integer() { return static_cast<long long>(word()); }
+  double real() {
+    const std::uint64_t w = word();
+    double v;
+    std::memcpy(&v, &w, sizeof v);
+    return v;
+  }
+  /// A length or element count; one larger than the bytes left cannot be right.
+  std::uint64_t count() {
+    const std::uint64_t n = word();
+    if (n > in_.size() - pos_) ok_ = false;
+    return ok_ ? n : 0;
+  }
+  std::string str() {
+    const std::uint64_t n = count();
+    if (!ok_) return {};
+    std::string s(in_.substr(pos_, n));
+    pos_ += n;
+    return s;
+  }
+  TraceEntry entry() {
+    TraceEntry e;
+    e.capability = str();
+    e.functions = str();
+    e.inputs = str();
+    e.observed = str();
+    e.expected = str();
+    e.measure = str();
+    e.error = real();
+    e.error_eps = real();
+    e.kind = static_cast<ErrorKind>(integer());
+    e.note = str();
+    e.convention = str();
+    e.representation = integer() != 0;
+    e.input_class = static_cast<InputClass>(integer());
+    e.input_reason = str();
+    return e;
+  }
 };
 
 std::vector<Backend> all_backends(const ConformanceOptions& o) {
@@ -245,12 +434,16 @@ Result run_one(const Backend& b, const Property& p, const rc::detail::TestParams
 
 /// A law run can take the process down with it: a library built with assertions aborts on a
 /// precondition (OMPL's SO3StateSpace::interpolate asserts |q| = 1 to 1e-9), another may
-/// segfault. Each third-party property is therefore run first in a child process, exactly as
-/// run_one runs it (same seed and parameters, replay and search included); only if the child
-/// finishes does the parent run it again for its result (the run is deterministic). Returns the
-/// crash ("signal 6 (Aborted)", "hung ...") or empty when the child finished.
-constexpr unsigned crash_isolation_timeout_seconds = 1800;  // far above any one law's run (observed < 60 s at 1000 cases)
-std::string crash_of(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o);
+/// segfault. Each third-party property is therefore run in a child process, exactly as run_one
+/// runs it (same seed and parameters, replay and worst-case search included), and the child sends
+/// its Result back through a pipe (ResultWriter); the law runs once. A child that dies gives the
+/// crash instead ("signal 6 (Aborted)", "hung ..."), and the run goes on.
+constexpr unsigned crash_isolation_timeout_seconds = 1800;  // far above any one law's run with its search (observed < 60 s at 1000 cases)
+
+struct IsolatedRun {
+  std::optional<Result> result;  // the law's Result, when the child finished
+  std::string crash;             // else how the child ended
+};
 
 Result crashed_result(const Backend& b, const Property& p, const std::string& crash) {
   Result r;
@@ -267,33 +460,67 @@ Result crashed_result(const Backend& b, const Property& p, const std::string& cr
   return r;
 }
 
-std::string crash_of(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
+/// Writes all of `bytes` to fd (false if the pipe broke).
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+IsolatedRun run_isolated(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
   std::cout.flush();
   std::cerr.flush();
+  int fds[2];
+  if (::pipe(fds) != 0) return {run_one(b, p, params, o), ""};  // no isolation possible: run here
   const pid_t pid = ::fork();
-  if (pid < 0) return "";  // no isolation possible: run in the parent as before
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return {run_one(b, p, params, o), ""};
+  }
   if (pid == 0) {
+    ::close(fds[0]);
     const rlimit no_core{0, 0};  // a library that aborts here should not leave a core file behind
     ::setrlimit(RLIMIT_CORE, &no_core);
     ::alarm(crash_isolation_timeout_seconds);
-    // The worst-case search is not repeated here (it would double the run's most expensive
-    // part); it evaluates the law's own generators, whose inputs the first run already had.
-    ConformanceOptions without_search = o;
-    without_search.search_cases = 0;
-    (void)run_one(b, p, params, without_search);
-    ::_exit(0);  // no atexit handlers, no flushing of the parent's buffers
+    ResultWriter w;
+    w.put(run_one(b, p, params, o));
+    const bool sent = write_all(fds[1], w.bytes);
+    ::close(fds[1]);
+    ::_exit(sent ? 0 : 3);  // no atexit handlers, no flushing of the parent's buffers
   }
+  ::close(fds[1]);
+  std::string bytes;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    if (sig == SIGALRM) return fmt::format("hung (no result within {} s)", crash_isolation_timeout_seconds);
-    return fmt::format("signal {} ({})", sig, ::strsignal(sig));
+    if (sig == SIGALRM) return {std::nullopt, fmt::format("hung (no result within {} s)", crash_isolation_timeout_seconds)};
+    return {std::nullopt, fmt::format("signal {} ({})", sig, ::strsignal(sig))};
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return fmt::format("exited with status {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-  return "";
+    return {std::nullopt, fmt::format("exited with status {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1)};
+  ResultReader reader(bytes);
+  Result r = reader.result(b);
+  if (reader.ok()) return {std::move(r), ""};
+  // Our own fault, not the library's: said, and the law run again here (the run is deterministic).
+  std::cerr << "orientcheck conformance: internal: the result of " << test_id(b, p) << " did not come back whole from its child process ("
+            << bytes.size() << " bytes); running the law again in this process\n";
+  return {run_one(b, p, params, o), ""};
 }
 
 std::string status_name(const Result& r) {
@@ -794,7 +1021,7 @@ std::string make_markdown(const ConformanceOptions& o, const std::vector<Backend
     s << "\n";
   }
 
-  // ---- crashes: laws whose run killed the process (run first in a child process: crash_of) ----
+  // ---- crashes: laws whose run killed the process (run in a child process: run_isolated) ----
   if (std::any_of(results.begin(), results.end(), [](const Result& r) { return !r.crashed.empty(); })) {
     s << "\n## Crashes\n\nLaws whose run killed the process: each third-party law runs first in a child process, so a "
          "library that aborts (an assertion) or faults is reported here, with the status *error*, and the run goes on. "
@@ -1085,8 +1312,9 @@ int run_conformance(const ConformanceOptions& o) {
     for (const Property& p : reg.properties()) {
       if (!selected(o.properties, p.id)) continue;
       ++matched;
-      const std::string crash = b.baseline || !p.applicable() ? "" : crash_of(b, p, params, o);
-      Result r = crash.empty() ? run_one(b, p, params, o) : crashed_result(b, p, crash);
+      IsolatedRun isolated = b.baseline || !p.applicable() ? IsolatedRun{run_one(b, p, params, o), ""} : run_isolated(b, p, params, o);
+      const std::string& crash = isolated.crash;
+      Result r = isolated.result ? std::move(*isolated.result) : crashed_result(b, p, crash);
       if (!crash.empty()) std::cerr << "CRASH " << test_id(b, p) << ": " << crash << "\n";
       // A known-defective method (orient's slide-46 literal) must fail its known laws.
       if (r.expected_to_fail) r.status = r.status == Status::fail ? Status::pass : Status::fail;

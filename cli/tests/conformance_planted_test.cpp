@@ -181,7 +181,7 @@ TEST_F(PlantedDefects, CorrectFunctionsProduceNoFinding) {
 }  // namespace
 
 // A library that kills the process (an assertion, abort()) must be reported, not end the run:
-// each third-party law runs first in a child process (conformance.cpp, crash_of).
+// each third-party law runs in a child process (conformance.cpp, run_isolated).
 namespace crashing {
 struct AbortingProduct {
   using scalar = float;
