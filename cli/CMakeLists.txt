@@ -70,14 +70,17 @@ set_tests_properties(gate_contract PROPERTIES LABELS gate TIMEOUT 300 COST 120)
 
 # The small conformance run of CTest label conformance: every backend and property at 20 cases,
 # twice, deterministic (cmake/CheckConformanceRun.cmake). Bad flags get exit 2.
-# In a sanitizer build (-O0, CI's reduced size) one run, in float, with a search of 10: two runs
-# of both precisions with a search of 40 took 378 s there, one run of both 173 s (the
-# determinism of the report is the normal build's to check; double runs the same templates).
+# In a sanitizer build (-O0, CI's reduced size) one run of glm alone, in float, with a search of
+# 10: two runs of both precisions with a search of 40 took 378 s there, one run of both 173 s,
+# one of float with orient 181 s, of which orient's own laws 46 s (the determinism of the
+# report is the normal build's to check; double runs the same templates; orient's laws run
+# sanitized in core_properties_test, and the runner's paths for a third-party library are
+# glm's: child processes, replay, search, survey).
 # The cases stay at 20: at 5, orient's known-defective slide-46 literal happened to pass
 # interp.shortest_path in double, which the run reports as a failure of orient's core.
 set(conformance_run_size -DCASES=20 -DSEARCH=40)
 if(ORIENTCHECK_SANITIZE)
-  set(conformance_run_size -DCASES=20 -DSEARCH=10 -DRUNS=a -DPRECISIONS=float)
+  set(conformance_run_size -DCASES=20 -DSEARCH=10 -DRUNS=a -DPRECISIONS=float -DLIBRARIES=glm)
 endif()
 add_test(NAME conformance_small_run
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/conformance-run
@@ -93,9 +96,15 @@ foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--
 endforeach()
 
 # The accuracy command: determinism across threads and shards, and usage errors (label accuracy).
+# Sanitized (-O0), 1000 samples instead of 3000: the contract is the same at any size, and the
+# six runs took 79 s there.
+set(determinism_samples 3000)
+if(ORIENTCHECK_SANITIZE)
+  set(determinism_samples 1000)
+endif()
 add_test(NAME accuracy_deterministic_and_mergeable
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-run
-          -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyDeterminism.cmake)
+          -DSAMPLES=${determinism_samples} -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyDeterminism.cmake)
 set_tests_properties(accuracy_deterministic_and_mergeable PROPERTIES LABELS accuracy TIMEOUT 600 COST 80)
 foreach(bad IN ITEMS "--methods;nosuch" "--precision;half" "--study;nosuch" "--shard;2/2" "--samples;0" "--bogus")
   string(REPLACE ";" "_" name "${bad}")

@@ -32,10 +32,12 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -472,16 +474,26 @@ bool write_all(int fd, const std::string& bytes) {
   return true;
 }
 
-IsolatedRun run_isolated(const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
+/// A law running in its child process: the pipe its Result comes back through.
+struct Child {
+  pid_t pid = -1;
+  int fd = -1;
+  std::size_t slot = 0;  // where its result goes
+  const Property* property = nullptr;
+  std::string bytes;
+};
+
+/// Forks the child that runs `p` and sends its Result back (false: no pipe or no fork).
+bool start_child(Child& c, const Backend& b, const Property& p, const rc::detail::TestParams& params, const ConformanceOptions& o) {
   std::cout.flush();
   std::cerr.flush();
   int fds[2];
-  if (::pipe(fds) != 0) return {run_one(b, p, params, o), ""};  // no isolation possible: run here
+  if (::pipe(fds) != 0) return false;
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    return {run_one(b, p, params, o), ""};
+    return false;
   }
   if (pid == 0) {
     ::close(fds[0]);
@@ -495,17 +507,17 @@ IsolatedRun run_isolated(const Backend& b, const Property& p, const rc::detail::
     ::_exit(sent ? 0 : 3);  // no atexit handlers, no flushing of the parent's buffers
   }
   ::close(fds[1]);
-  std::string bytes;
-  char buf[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    bytes.append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
+  c.pid = pid;
+  c.fd = fds[0];
+  c.property = &p;
+  return true;
+}
+
+/// The child has closed its pipe: how it ended, and its Result when it finished.
+IsolatedRun finish_child(Child& c, const Backend& b, const rc::detail::TestParams& params, const ConformanceOptions& o) {
+  ::close(c.fd);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
@@ -514,13 +526,53 @@ IsolatedRun run_isolated(const Backend& b, const Property& p, const rc::detail::
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     return {std::nullopt, fmt::format("exited with status {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1)};
-  ResultReader reader(bytes);
+  ResultReader reader(c.bytes);
   Result r = reader.result(b);
   if (reader.ok()) return {std::move(r), ""};
   // Our own fault, not the library's: said, and the law run again here (the run is deterministic).
-  std::cerr << "orientcheck conformance: internal: the result of " << test_id(b, p) << " did not come back whole from its child process ("
-            << bytes.size() << " bytes); running the law again in this process\n";
-  return {run_one(b, p, params, o), ""};
+  std::cerr << "orientcheck conformance: internal: the result of " << test_id(b, *c.property)
+            << " did not come back whole from its child process (" << c.bytes.size() << " bytes); running the law again in this process\n";
+  return {run_one(b, *c.property, params, o), ""};
+}
+
+/// Runs the laws `tasks` (slot, property) of one third-party backend, at most `jobs` child
+/// processes at a time, and puts each outcome in its slot. The parent only forks and reads: each
+/// child starts from the same state of the parent, whatever the order in which the others end.
+void run_isolated(const std::vector<std::pair<std::size_t, const Property*>>& tasks, std::vector<IsolatedRun>& slots, unsigned jobs,
+                  const Backend& b, const rc::detail::TestParams& params, const ConformanceOptions& o) {
+  std::vector<Child> running;
+  std::size_t next = 0;
+  char buf[1 << 16];
+  while (next < tasks.size() || !running.empty()) {
+    while (running.size() < jobs && next < tasks.size()) {
+      const auto [slot, p] = tasks[next++];
+      Child c;
+      c.slot = slot;
+      if (start_child(c, b, *p, params, o))
+        running.push_back(std::move(c));
+      else
+        slots[slot] = {run_one(b, *p, params, o), ""};  // no isolation possible: run here
+    }
+    if (running.empty()) continue;
+    std::vector<pollfd> fds;
+    for (const Child& c : running) fds.push_back({c.fd, POLLIN, 0});
+    if (::poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(fmt::format("poll failed: {}", std::strerror(errno)));
+    }
+    for (std::size_t i = running.size(); i-- > 0;) {
+      if (fds[i].revents == 0) continue;
+      Child& c = running[i];
+      const ssize_t n = ::read(c.fd, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n > 0) {
+        c.bytes.append(buf, static_cast<std::size_t>(n));
+        continue;
+      }
+      slots[c.slot] = finish_child(c, b, params, o);  // end of file (or a read error): the child is done
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
 }
 
 std::string status_name(const Result& r) {
@@ -1300,21 +1352,46 @@ int run_conformance(const ConformanceOptions& o) {
               << ", --cases " << o.cases << ")\n";
   }
   const rc::detail::TestParams params = params_for(o);
+  const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  // A --properties that matches nothing is a usage error, said before anything runs.
+  if (!o.properties.empty()) {
+    bool any = false;
+    for (const Backend& b : backends) {
+      const Registry reg = b.make();
+      for (const Property& p : reg.properties()) any = any || selected(o.properties, p.id);
+      if (any) break;
+    }
+    if (!any) {
+      std::cerr << "orientcheck conformance: no property matches --properties (orientcheck-properties lists them)\n";
+      return 2;
+    }
+  }
   std::vector<Result> results;
   results.reserve(backends.size() * 300);
   bool core_failed = false;
-  std::size_t matched = 0;
   std::vector<SurveyLine> survey;
   for (const Backend& b : backends) {
     const auto start = std::chrono::steady_clock::now();
     const Registry reg = b.make();
     int pass = 0, fail = 0, na = 0;
-    for (const Property& p : reg.properties()) {
-      if (!selected(o.properties, p.id)) continue;
-      ++matched;
-      IsolatedRun isolated = b.baseline || !p.applicable() ? IsolatedRun{run_one(b, p, params, o), ""} : run_isolated(b, p, params, o);
-      const std::string& crash = isolated.crash;
-      Result r = isolated.result ? std::move(*isolated.result) : crashed_result(b, p, crash);
+    // orient's own laws and the n/a ones run here, the third-party laws in child processes
+    // (run_isolated), `jobs` at a time; the results are then taken in the catalogue's order.
+    std::vector<const Property*> chosen;
+    for (const Property& p : reg.properties())
+      if (selected(o.properties, p.id)) chosen.push_back(&p);
+    std::vector<IsolatedRun> outcomes(chosen.size());
+    std::vector<std::pair<std::size_t, const Property*>> isolated_tasks;
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      if (b.baseline || !chosen[i]->applicable())
+        outcomes[i] = {run_one(b, *chosen[i], params, o), ""};
+      else
+        isolated_tasks.emplace_back(i, chosen[i]);
+    }
+    run_isolated(isolated_tasks, outcomes, jobs, b, params, o);
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      const Property& p = *chosen[i];
+      const std::string& crash = outcomes[i].crash;
+      Result r = outcomes[i].result ? std::move(*outcomes[i].result) : crashed_result(b, p, crash);
       if (!crash.empty()) std::cerr << "CRASH " << test_id(b, p) << ": " << crash << "\n";
       // A known-defective method (orient's slide-46 literal) must fail its known laws.
       if (r.expected_to_fail) r.status = r.status == Status::fail ? Status::pass : Status::fail;
@@ -1337,10 +1414,6 @@ int run_conformance(const ConformanceOptions& o) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << fmt::format("{:<8} {:<10} {:<6}: {:3} pass, {:3} fail, {:3} n/a, {} bad-input probes  ({:.0f} s)\n",
                              b.library, b.version, b.precision, pass, fail, na, rows.size(), secs);
-  }
-  if (matched == 0) {
-    std::cerr << "orientcheck conformance: no property matches --properties\n";
-    return 2;
   }
   std::vector<Finding> findings = findings_of(results);
   survey = merge_precisions(std::move(survey));
@@ -1392,6 +1465,9 @@ void add_conformance_command(CLI::App& app, int& exit_code) {
   sub->add_option("--repro-dir", options->repro_dir,
                   "Directory for the findings' standalone reproduction programs (default <out-dir>/repro; '-': none)");
   sub->add_option("--markdown", options->markdown_path, "Markdown output file ('-': none)");
+  sub->add_option("--jobs", options->jobs, "Third-party laws run at once, each in a child process (0: one per CPU)")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 1024u));
   sub->add_flag("--list", options->list, "List the backends and exit");
   sub->add_flag("-v,--verbose", options->verbose, "Print each failure with its replayed library calls on stderr");
   sub->callback([options, &exit_code] { exit_code = run_conformance(*options); });

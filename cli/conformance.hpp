@@ -29,6 +29,9 @@ struct ConformanceOptions {
   std::string repro_dir;                // standalone repro programs; default out_dir/repro ("-": none)
   bool list = false;                    // list the backends and exit
   bool verbose = false;                 // print each failure's account on stderr
+  /// Third-party laws run at once, each in its own child process (0: one per CPU). The results,
+  /// and so the reports, are the same for every value: each law runs alone at its own seed.
+  unsigned jobs = 0;
   /// Backends besides the built-in ones (not a command-line option: for tests, e.g. a backend
   /// with planted defects, cli/tests/conformance_planted_test.cpp).
   std::vector<BackendCatalogue> extra_backends;

@@ -1,8 +1,11 @@
 # The accuracy engine's determinism contract, end to end through the command line:
 #  1. the same seed gives byte-identical JSON with 1 and with 2 threads;
 #  2. three shards merged with `orientcheck accuracy merge` give the same results as one run.
-#   cmake -DTOOL=<orientcheck> -DOUT=<dir> -P CheckAccuracyDeterminism.cmake
-set(args accuracy --methods nlerp,kapoulkine_k1,eberly_4 --samples 3000 --grid 32 --grid-t 16)
+#   cmake -DTOOL=<orientcheck> -DOUT=<dir> [-DSAMPLES=<n>, default 3000] -P CheckAccuracyDeterminism.cmake
+if(NOT DEFINED SAMPLES)
+  set(SAMPLES 3000)
+endif()
+set(args accuracy --methods nlerp,kapoulkine_k1,eberly_4 --samples ${SAMPLES} --grid 32 --grid-t 16)
 file(MAKE_DIRECTORY "${OUT}")
 foreach(threads IN ITEMS 1 2)
   execute_process(COMMAND "${TOOL}" ${args} --threads ${threads} --json "${OUT}/t${threads}.json"

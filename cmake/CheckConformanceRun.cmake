@@ -2,16 +2,19 @@
 # core passes every law; third-party findings do not fail it), write both reports, and give
 # byte-identical JSON and Markdown both times (the report is deterministic).
 #   cmake -DTOOL=<orientcheck> -DOUT=<dir> -DCASES=<n> -DSEARCH=<n> [-DRUNS=a] [-DPRECISIONS=float]
-#         -P CheckConformanceRun.cmake
+#         [-DLIBRARIES=glm] -P CheckConformanceRun.cmake
 # (SEARCH: the worst-case search's random cases and climb evaluations per failed property, small
-# here; RUNS=a: one run, no determinism check; PRECISIONS: --precisions)
+# here; RUNS=a: one run, no determinism check; PRECISIONS: --precisions; LIBRARIES: --libraries)
 if(NOT DEFINED RUNS)
   set(RUNS a b)
 endif()
 foreach(run IN LISTS RUNS)
   set(only)
   if(DEFINED PRECISIONS)
-    set(only --precisions ${PRECISIONS})
+    list(APPEND only --precisions ${PRECISIONS})
+  endif()
+  if(DEFINED LIBRARIES)
+    list(APPEND only --libraries ${LIBRARIES})
   endif()
   execute_process(COMMAND "${TOOL}" conformance --cases ${CASES} --search-cases ${SEARCH} --climb ${SEARCH} --repro-dir - ${only}
                           --out-dir "${OUT}/${run}"
