@@ -62,7 +62,8 @@ target_link_libraries(gate_user_test PRIVATE orientcheck_gate orientcheck_warnin
 add_test(NAME gate_contract
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DUSER_GATE=$<TARGET_FILE:gate_user_test>
           -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tests/gate
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gate-contract -P ${PROJECT_SOURCE_DIR}/cmake/CheckGate.cmake)
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gate-contract -DSANITIZED=${ORIENTCHECK_SANITIZE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckGate.cmake)
 # COST: CTest starts the costliest tests first, so that on 2 cores the longest ones do not form
 # the tail of the run (a clean clone has no timings of its own to schedule by). The values are
 # the seconds these tests took in CI's sanitizer build.
@@ -96,8 +97,7 @@ foreach(bad IN ITEMS "--cases;0" "--libraries;nosuchlib" "--precisions;half" "--
 endforeach()
 
 # The accuracy command: determinism across threads and shards, and usage errors (label accuracy).
-# Sanitized (-O0), 1000 samples instead of 3000: the contract is the same at any size, and the
-# six runs took 79 s there.
+# Sanitized (-O0), 1000 samples instead of 3000: the contract is the same at any size.
 set(determinism_samples 3000)
 if(ORIENTCHECK_SANITIZE)
   set(determinism_samples 1000)

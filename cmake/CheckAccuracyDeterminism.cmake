@@ -5,7 +5,9 @@
 if(NOT DEFINED SAMPLES)
   set(SAMPLES 3000)
 endif()
-set(args accuracy --methods nlerp,kapoulkine_k1,eberly_4 --samples ${SAMPLES} --grid 32 --grid-t 16)
+# --drift-steps 10000: the drift study's default of 10^6 steps was 80 % of each run (42 s of 50
+# sanitized); its determinism is the same at any length.
+set(args accuracy --methods nlerp,kapoulkine_k1,eberly_4 --samples ${SAMPLES} --grid 32 --grid-t 16 --drift-steps 10000)
 file(MAKE_DIRECTORY "${OUT}")
 foreach(threads IN ITEMS 1 2)
   execute_process(COMMAND "${TOOL}" ${args} --threads ${threads} --json "${OUT}/t${threads}.json"

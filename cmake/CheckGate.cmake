@@ -1,5 +1,5 @@
 # cmake -P script of the CTest tests of label gate (cli/CMakeLists.txt):
-#   -DTOOL=<orientcheck> -DUSER_GATE=<gate_user_test> -DDATA=<cli/tests/gate> -DOUT=<scratch dir>
+#   -DTOOL=<orientcheck> -DUSER_GATE=<gate_user_test> -DDATA=<cli/tests/gate> -DOUT=<scratch dir> [-DSANITIZED=ON]
 # 1. Each malformed budgets file exits 2 with a message naming the file and line (an unknown
 #    expected_failures id too, with its key); so does an invalid RC_PARAMS.
 # 2. A planted violation exits 1, names the budget first, and writes JUnit XML that xmllint accepts.
@@ -188,12 +188,18 @@ if(written MATCHES "library = \"orient\"" OR written MATCHES "method = \"[^\".]+
 endif()
 expect_exit(0 "${USER_GATE}" --budgets "${OUT}/user_budgets.toml" -q)
 # ... and orientcheck's own (orient's lib/ methods and the backends asked for), under the same kind of header.
-file(REMOVE "${OUT}/cli_budgets.toml")
-expect_exit(0 "${TOOL}" gate --write-budgets "${OUT}/cli_budgets.toml" --libraries orient --cases 5 --samples 100)
-file(READ "${OUT}/cli_budgets.toml" written)
-expect_text("${written}" "#   ${TOOL} gate --write-budgets ${OUT}/cli_budgets.toml --libraries orient --cases 5 --samples 100\n"
-            "the header of orientcheck's budgets does not name the command run")
-expect_text("${written}" "method = \"nlerp\"\nprecision = \"exact\"\n" "orient's own methods")
-if(NOT written MATCHES "\n# [0-9]+ properties: [0-9]+ ran \\([0-9]+ failed\\), [0-9]+ n/a, [0-9]+ nothing checked at these cases and seed\nlibrary = \"orient\"\nprecision = \"float\"\n")
-  message(FATAL_ERROR "the backend's counts are not written:\n${written}")
+# Not in the sanitized build (SANITIZED): there the exact-arithmetic sweep of all 62 methods that
+# this file's budgets need (a 128 x 64 grid each) was most of the test's 114 s at -O0; the writer
+# is the one the user's gate above went through, sanitized, and the sweep runs sanitized in the
+# accuracy tests (reliability_accuracy_small_run_of_every_method).
+if(NOT SANITIZED)
+  file(REMOVE "${OUT}/cli_budgets.toml")
+  expect_exit(0 "${TOOL}" gate --write-budgets "${OUT}/cli_budgets.toml" --libraries orient --cases 5 --samples 100)
+  file(READ "${OUT}/cli_budgets.toml" written)
+  expect_text("${written}" "#   ${TOOL} gate --write-budgets ${OUT}/cli_budgets.toml --libraries orient --cases 5 --samples 100\n"
+              "the header of orientcheck's budgets does not name the command run")
+  expect_text("${written}" "method = \"nlerp\"\nprecision = \"exact\"\n" "orient's own methods")
+  if(NOT written MATCHES "\n# [0-9]+ properties: [0-9]+ ran \\([0-9]+ failed\\), [0-9]+ n/a, [0-9]+ nothing checked at these cases and seed\nlibrary = \"orient\"\nprecision = \"float\"\n")
+    message(FATAL_ERROR "the backend's counts are not written:\n${written}")
+  endif()
 endif()

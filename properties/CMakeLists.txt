@@ -4,14 +4,25 @@ find_package(rapidcheck CONFIG REQUIRED)
 # The generators and the laws, each compiled once per scalar type (src/generators_*.cpp,
 # src/catalogue_<type>.cpp): every backend, orient's core and a user's adapter included, runs the
 # same four instantiations of the catalogue through its table of functions (erased_backend.hpp).
+# ORIENTCHECK_LONG_DOUBLE_CATALOGUE=OFF (scripts/test --reduced, CI's sanitized build) leaves the
+# long double instantiation out: on x86-64 it is the double code in x87 precision, and its three
+# files were 55 s of the sanitized build's compile and an eighth of its property run.
+option(ORIENTCHECK_LONG_DOUBLE_CATALOGUE "Instantiate the property catalogue for long double too" ON)
+set(long_double_sources)
+set(long_double_core)
+if(ORIENTCHECK_LONG_DOUBLE_CATALOGUE)
+  set(long_double_sources src/generators_long_double.cpp src/catalogue_long_double.cpp)
+  set(long_double_core src/catalogue_orient_long_double.cpp)
+endif()
 add_library(orientcheck_properties STATIC
-  src/generators_float.cpp src/generators_double.cpp src/generators_long_double.cpp src/generators_mpfr100.cpp
-  src/catalogue_float.cpp src/catalogue_double.cpp src/catalogue_long_double.cpp src/catalogue_mpfr100.cpp)
+  src/generators_float.cpp src/generators_double.cpp src/generators_mpfr100.cpp
+  src/catalogue_float.cpp src/catalogue_double.cpp src/catalogue_mpfr100.cpp ${long_double_sources})
+target_compile_definitions(orientcheck_properties PUBLIC
+  ORIENTCHECK_LONG_DOUBLE_CATALOGUE=$<BOOL:${ORIENTCHECK_LONG_DOUBLE_CATALOGUE}>)
 
 # orient's core as a backend, one file per scalar type (cheap: the laws are in orientcheck_properties).
 add_library(orientcheck_core_catalogues STATIC
-  src/catalogue_orient_float.cpp src/catalogue_orient_double.cpp src/catalogue_orient_long_double.cpp
-  src/catalogue_orient_mpfr100.cpp)
+  src/catalogue_orient_float.cpp src/catalogue_orient_double.cpp src/catalogue_orient_mpfr100.cpp ${long_double_core})
 target_link_libraries(orientcheck_core_catalogues PUBLIC orientcheck_properties PRIVATE orientcheck_warnings)
 add_library(orientcheck::properties ALIAS orientcheck_properties)
 target_include_directories(orientcheck_properties PUBLIC

@@ -12,6 +12,7 @@ if(TARGET orientcheck_bullet_catalogues)
   foreach(library IN ITEMS orientcheck_bullet orientcheck_bullet_2)
     add_library(${library}_test_objects OBJECT tests/bullet_adapter_test.cpp)
     target_link_libraries(${library}_test_objects PRIVATE orientcheck::properties ${library} orientcheck_warnings GTest::gtest)
+    orientcheck_test_optimization(${library}_test_objects)
   endforeach()
   add_executable(bullet_adapter_test $<TARGET_OBJECTS:orientcheck_bullet_test_objects>
                                      $<TARGET_OBJECTS:orientcheck_bullet_2_test_objects>)

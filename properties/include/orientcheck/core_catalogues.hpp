@@ -16,6 +16,6 @@ BackendCatalogue orient_core_backend_float();
 BackendCatalogue orient_core_backend_double();
 inline Registry orient_core_catalogue_float() { return orient_core_backend_float().make(); }
 inline Registry orient_core_catalogue_double() { return orient_core_backend_double().make(); }
-Registry orient_core_catalogue_long_double();
+Registry orient_core_catalogue_long_double();  // not in a build with ORIENTCHECK_LONG_DOUBLE_CATALOGUE=OFF
 Registry orient_core_catalogue_mpfr100();
 }  // namespace orientcheck
