@@ -350,7 +350,7 @@ std::vector<ApiFunction> AssimpBackend<T>::api_functions() {
       {"aiQuaterniont(TReal pw, TReal px, TReal py, TReal pz)", q + "69", "",
        "the component constructor: the adapter's conversion into assimp, used by every capability"},
       {"aiQuaterniont(const aiMatrix3x3t<TReal>& pRotMatrix)", q + "73", "from_matrix", ""},
-      {"aiQuaterniont(TReal roty, TReal rotz, TReal rotx)", q + "76", "euler.to_quat[extrinsic xyz]", ""},
+      {"aiQuaterniont(TReal roty, TReal rotz, TReal rotx)", q + "76", "euler.to_quat[extrinsic xyz #2]", ""},
       {"aiQuaterniont(aiVector3t<TReal> axis, TReal angle)", q + "79", "from_axis_angle", ""},
       {"aiQuaterniont(aiVector3t<TReal> normalized)", q + "82", "",
        "rebuilds w = sqrt(1 - |v|^2) (0 when negative) from a stored vector part (quaternion.inl:203-215): a "

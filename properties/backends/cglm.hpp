@@ -670,7 +670,7 @@ inline std::vector<ApiFunction> CglmBackend::api_functions() {
        "cglm/euler.h:316", "euler.to_quat[intrinsic zyx]",
        ""},
       {"glm_euler_by_order(angles, ord, dest)",
-       "cglm/euler.h:355", "euler.to_quat[intrinsic xyz #2]",
+       "cglm/euler.h:355", "euler.to_quat[intrinsic * #2]",
        ""},
       {"glm_lookat / glm_look / glm_look_anyup (3 functions)",
        "cglm/cam.h:350", "",

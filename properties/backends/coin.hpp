@@ -357,13 +357,13 @@ std::vector<ApiFunction> CoinBackend<T>::api_functions() {
        "the unit test); the contract has one matrix_apply"},
       {M + "::multDirMatrix", ml(100, 100), "",
        "multVecMatrix without translation (for directions): the same products for a rotation matrix"},
-      {M + "::multVecMatrix(SbVec4, SbVec4) / multLineMatrix (2 functions)", ml(102, 101), "",
+      {M + "::multVecMatrix(SbVec4, SbVec4) / multLineMatrix (2 functions)", ml(102, 102), "",
        "homogeneous and line forms of multVecMatrix: no further capability"},
       {M + "::setScale / setTranslate (3 functions)", ml(77, 77), "", "scale and translation only: no rotation"},
       {M + "::makeIdentity / identity (2 functions)", ml(64, 64), "", "the identity constant"},
       {M + "::LUDecomposition / LUBackSubstitution (2 functions)", ml(93, 93), "",
        "linear solves used by inverse(): no capability of the contract"},
-      {M + "::getValue / setValue / operator[] / operator= / equals (element access, 10 functions)", ml(59, 59), "",
+      {M + "::getValue / setValue / operator[] / operator= / equals (element access, 10 functions)", ml(62, 62), "",
        "element access and copies: the adapter's conversions"},
       // ---- view volume and scene graph (need a scene, a camera or SoDB::init) ----
       {std::string(f ? "SbViewVolume" : "SbDPViewVolume") + "::getAlignRotation / rotateCamera (2 functions)",
@@ -384,7 +384,7 @@ std::vector<ApiFunction> CoinBackend<T>::api_functions() {
                  "a node's axis + angle fields as an SbRotation: needs SoDB::init (the SbRotation(axis, radians) "
                  "constructor is wrapped)"});
     v.push_back({"SbSphereProjector / SbCylinderProjector (and their subclasses)::getRotation, projectAndGetRotation",
-                 "Inventor/projectors/SbSphereProjector.h:44", "",
+                 "Inventor/projectors/SbSphereProjector.h:40", "",
                  "virtual-trackball rotations from 2D mouse positions: need a view volume and working space"});
   }
   return v;

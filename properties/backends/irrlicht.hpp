@@ -395,10 +395,10 @@ std::vector<ApiFunction> IrrlichtBackend<T>::api_functions() {
        m + "141", "",
        "operator*= is setbyproduct_nocheck(copy of *this, other) (matrix4.h:644-645): the same products, in the "
        "same order, as operator* (matrix_multiply)"},
-      {"irr::core::CMatrix4::setRotationRadians", m + "171", "euler.to_quat[extrinsic xyz]", ""},
+      {"irr::core::CMatrix4::setRotationRadians", m + "171", "euler.to_quat[extrinsic xyz #2]", ""},
       {"irr::core::CMatrix4::setRotationDegrees", m + "174", "",
        "degrees wrapper of setRotationRadians (matrix4.h:815: rotation * DEGTORAD)"},
-      {"irr::core::CMatrix4::getRotationDegrees", m + "178", "euler.from_quat[extrinsic xyz]", ""},
+      {"irr::core::CMatrix4::getRotationDegrees", m + "178", "euler.from_quat[extrinsic xyz #2]", ""},
       {"irr::core::CMatrix4::setInverseRotationRadians", m + "182", "",
        "the transpose of setRotationRadians (matrix4.h:917-944): Rx(-x) Ry(-y) Rz(-z), no orient Euler sequence "
        "with the angles as given (pinned in the unit test against the transpose)"},
@@ -453,7 +453,7 @@ std::vector<ApiFunction> IrrlichtBackend<T>::api_functions() {
        "applies Euler angles in degrees to one vector (\"the same calculations as using a matrix\", vector3d.h:351): "
        "a vector, not a rotation, is returned; no capability"},
       // ---- scene graph and attributes (need an IrrlichtDevice) ----
-      {"irr::scene::ISceneNode::setRotation / getRotation (2 functions)", "irrlicht/ISceneNode.h:479", "",
+      {"irr::scene::ISceneNode::setRotation / getRotation (2 functions)", "irrlicht/ISceneNode.h:488", "",
        "a scene node's Euler angles in degrees, turned into a matrix by setRotationDegrees (ISceneNode.h:207): needs "
        "a scene graph"},
       {"irr::io::IAttributes::addQuaternion / setAttribute(quaternion) / getAttributeAsQuaternion (5 functions)",

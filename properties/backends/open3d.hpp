@@ -306,7 +306,7 @@ std::vector<ApiFunction> Open3dBackend<T>::api_functions() {
        "iterative or randomized registration pipelines whose rotation comes from the estimators above: need point "
        "clouds, correspondence search and convergence criteria"},
       {"open3d::t::pipelines::kernel::PoseToTransformation / RtToTransformation (2 functions)",
-       "open3d/t/pipelines/kernel/TransformationConverter.h:42", "",
+       "open3d/t/pipelines/kernel/TransformationConverter.h:50", "",
        "internal kernels of the tensor pipelines on core::Tensor (Float32 documented): PoseToTransformationImpl "
        "(TransformationConverterImpl.h:42-61) writes the same Rz(gamma) Ry(beta) Rx(alpha) as "
        "TransformVector6dToMatrix4d; RtToTransformation only copies R and t into a 4x4"},

@@ -267,16 +267,16 @@ struct SimbodyBackend {
          r + "275", "nearest_rotation", ""},
         {"SimTK::Rotation_::setRotationFromThreeAnglesThreeAxes(BodyRotationSequence, ...) (and its constructor, "
          "line 249): the 12 axis orders, each wrapped by euler.to_quat[intrinsic <abc>]",
-         r + "258", "euler.to_quat[intrinsic xyz]", ""},
+         r + "258", "euler.to_quat[intrinsic *]", ""},
         {"SimTK::Rotation_::setRotationFromThreeAnglesThreeAxes(SpaceRotationSequence, ...): the 12 axis orders, "
          "each wrapped by euler.to_quat[extrinsic <abc>]",
-         r + "258", "euler.to_quat[extrinsic xyz]", ""},
+         r + "258", "euler.to_quat[extrinsic *]", ""},
         {"SimTK::Rotation_::convertThreeAxesRotationToThreeAngles(BodyRotationSequence, ...): the 12 axis orders, "
          "each wrapped by euler.from_quat[intrinsic <abc>]",
-         r + "803", "euler.from_quat[intrinsic xyz]", ""},
+         r + "803", "euler.from_quat[intrinsic *]", ""},
         {"SimTK::Rotation_::convertThreeAxesRotationToThreeAngles(SpaceRotationSequence, ...): the 12 axis "
          "orders, each wrapped by euler.from_quat[extrinsic <abc>]",
-         r + "803", "euler.from_quat[extrinsic xyz]", ""},
+         r + "803", "euler.from_quat[extrinsic *]", ""},
         // quaternion, not wrapped
         {"SimTK::Quaternion_(RealP e0, e1, e2, e3) and explicit Quaternion_(const Vec4&) (2 constructors)", q + "85",
          "", "normalizing constructors: the same normalizeThis() as normalize"},
@@ -321,7 +321,7 @@ struct SimbodyBackend {
         {"SimTK::Rotation_(const Mat33&, bool), setRotationFromMat33TrustMe, setRotationColFromUnitVecTrustMe, "
          "setRotationFromUnitVecsTrustMe (4 functions)",
          r + "279", "", "unchecked copies of a matrix or columns (the adapter's own input conversion)"},
-        {"SimTK::Rotation_::setRotationToIdentityMatrix, setRotationToNaN (2 functions)", r + "152", "",
+        {"SimTK::Rotation_::setRotationToIdentityMatrix, setRotationToNaN (2 functions)", r + "156", "",
          "constant setters (identity, NaN)"},
         // rotation matrix arithmetic and queries, not wrapped
         {"SimTK::Rotation_::operator~, transpose, invert, updInvert (InverseRotation_ views)", r + "357", "",
@@ -364,7 +364,7 @@ struct SimbodyBackend {
          "getMaxAbsDifferenceInRotationElements, areAllRotationElementsSameToEpsilon, "
          "areAllRotationElementsSameToMachinePrecision (5 functions)",
          r + "1069", "", "comparisons of two rotations; no capability"},
-        {"SimTK::Rotation_::row, col, operator[], operator(), x, y, z, getAxisUnitVec (accessors)", r + "484", "",
+        {"SimTK::Rotation_::row, col, operator[], operator(), x, y, z, getAxisUnitVec (accessors)", r + "461", "",
          "accessors of the matrix's rows and columns"},
         {"SimTK::InverseRotation_ (its members mirror Rotation_'s)", r + "1283", "",
          "the transposed view of a Rotation_; the same functions through ~R"},

@@ -420,7 +420,7 @@ std::vector<ApiFunction> Tf2Backend<T>::api_functions() {
        "tf2/LinearMath/Matrix3x3.h:294", "euler.from_quat[intrinsic zyx]",
        ""},
       {"tf2::Matrix3x3::getRPY(roll, pitch, yaw, solution_number)",
-       "tf2/LinearMath/Matrix3x3.h:366", "euler.from_quat[extrinsic xyz]",
+       "tf2/LinearMath/Matrix3x3.h:366", "euler.from_quat[extrinsic xyz]; euler.from_quat[extrinsic xyz #2]",
        ""},
       {"tf2::Matrix3x3::getEulerZYX(yaw, pitch, roll, solution_number) (ROS_DEPRECATED)",
        "tf2/LinearMath/Matrix3x3.h:284", "",

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -21,6 +22,7 @@
 
 #include "orientcheck/backend.hpp"
 #include "orientcheck/bad_input_probes.hpp"
+#include "orientcheck/capabilities.hpp"
 
 namespace orientcheck::adapter_test {
 
@@ -171,6 +173,153 @@ void expect_declared_bad_input_well_formed(const std::string& root = "/usr/inclu
     const BadInputSurveyRow row = survey_probe<B>(i);
     for (const BadInputObservation& o : row.observations)
       EXPECT_EQ(to_string(o.outcome), std::string(to_string(d.outcome))) << d.function << "(" << o.input << ") = " << o.result;
+  }
+}
+
+// ---- api_functions() inventory (backend.hpp, ApiFunction) ----------------------------------------
+
+/// The names an ApiFunction's wrapped_by may use, as the catalogue names its properties: the
+/// capabilities of library_functions(), "interpolate[<name>]" of each interpolator, and
+/// "euler.to_quat[<sequence>]" / "euler.from_quat[<sequence>]" of each Euler convention
+/// (orient::name of its sequence, " #2" for a second convention of the same sequence; from_quat
+/// only for a convention that has one).
+template <class B>
+std::set<std::string> api_wrapper_names() {
+  std::set<std::string> names;
+  for (const auto& [capability, function] : B::library_functions()) names.insert(capability);
+  if constexpr (HasInterpolators<B>)
+    for (const auto& m : B::interpolators()) names.insert("interpolate[" + m.name + "]");
+  if constexpr (HasEuler<B>) {
+    const auto cs = B::euler_conventions();
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      std::string n(orient::name(cs[i].sequence));
+      int same = 1;
+      for (std::size_t j = 0; j < i; ++j)
+        if (cs[j].sequence == cs[i].sequence) ++same;
+      if (same > 1) n += " #" + std::to_string(same);
+      names.insert("euler.to_quat[" + n + "]");
+      if (cs[i].from_quat) names.insert("euler.from_quat[" + n + "]");
+    }
+  }
+  return names;
+}
+
+/// The identifier an entry's cited header line must contain: the name before the argument list,
+/// without template arguments (an operator's own '<' kept), the first of "a / b" or "a, b"
+/// alternatives, without qualification or return type ("Eigen::QuaternionBase<D>::slerp(t, q)" ->
+/// "slerp", "glm::qua operator*(qua, qua)" -> "operator*", "dQMultiply0, dQMultiply1" ->
+/// "dQMultiply0").
+inline std::string api_identifier(const std::string& function) {
+  const std::string f = function.substr(0, function.find('('));
+  const auto after_operator = [](const std::string& t) { return t.size() >= 8 && t.compare(t.size() - 8, 8, "operator") == 0; };
+  std::string plain;
+  int depth = 0;
+  for (const char c : f) {
+    if (c == '<' && (depth > 0 || !after_operator(plain))) ++depth;
+    else if (c == '>' && depth > 0) --depth;
+    else if (depth == 0) plain += c;
+  }
+  plain = plain.substr(0, plain.find(" / "));
+  for (std::size_t slash = plain.find('/'); slash != std::string::npos; slash = plain.find('/', slash + 1))
+    if (!after_operator(plain.substr(0, slash))) {
+      plain.erase(slash);
+      break;
+    }
+  plain = plain.substr(0, plain.find(','));
+  plain.erase(plain.find_last_not_of(' ') + 1);
+  if (const std::size_t q = plain.rfind("::"); q != std::string::npos) plain.erase(0, q + 2);
+  if (const std::size_t sp = plain.rfind(' '); sp != std::string::npos && !after_operator(plain.substr(0, sp)))
+    plain.erase(0, sp + 1);
+  return plain;
+}
+
+/// The names of the backend (api_wrapper_names) an entry's wrapped_by claims: the name itself, or,
+/// for an entry that stands for a family of Euler conventions (one library function taking the
+/// axis order as an argument, backend.hpp, ApiFunction), every name the pattern matches, where
+/// '*' stands for the three axis letters of a sequence ("euler.from_quat[intrinsic *]",
+/// "euler.to_quat[intrinsic * #2]").
+inline std::vector<std::string> api_wrapped_names(const std::string& wrapped_by, const std::set<std::string>& names) {
+  const std::size_t star = wrapped_by.find('*');
+  if (star == std::string::npos) return names.count(wrapped_by) != 0 ? std::vector<std::string>{wrapped_by} : std::vector<std::string>{};
+  const std::string before = wrapped_by.substr(0, star), after = wrapped_by.substr(star + 1);
+  std::vector<std::string> out;
+  for (const std::string& n : names) {
+    if (n.size() != before.size() + 3 + after.size() || n.compare(0, before.size(), before) != 0 ||
+        n.compare(before.size() + 3, std::string::npos, after) != 0)
+      continue;
+    const std::string axes = n.substr(before.size(), 3);
+    if (std::all_of(axes.begin(), axes.end(), [](char c) { return c == 'x' || c == 'y' || c == 'z'; })) out.push_back(n);
+  }
+  return out;
+}
+
+/// `s` without blanks: OSG writes "operator * (", an inventory "operator*(".
+inline std::string without_blanks(std::string s) {
+  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c) != 0; }), s.end());
+  return s;
+}
+
+/// An adapter's inventory of the library's public rotation functions (B::api_functions()) agrees
+/// with the backend:
+/// - every entry names a function, is listed once, and has exactly one of wrapped_by / reason;
+/// - its header "path:line" (relative to /usr/include, or absolute) exists and that line names the
+///   function (api_identifier, blanks ignored);
+/// - every wrapped_by is a name of the backend (api_wrapper_names), or a pattern for a family of
+///   Euler conventions that matches at least one (api_wrapped_names), or several of those
+///   separated by "; ";
+/// - every capability, interpolator and Euler convention of the backend is claimed by an entry, so
+///   nothing the backend calls is missing from the list, except the capabilities in `composed`,
+///   which the adapter builds from functions listed under other capabilities (e.g. a q·p·q⁻¹
+///   sandwich of the library's product and inverse); each of those must be a capability of B.
+template <class B>
+void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
+  const std::set<std::string> names = api_wrapper_names<B>();
+  const std::vector<ApiFunction> api = B::api_functions();
+  ASSERT_FALSE(api.empty());
+  std::set<std::string> seen, claimed;
+  for (const ApiFunction& f : api) {
+    SCOPED_TRACE(f.function + " at " + f.header);
+    EXPECT_FALSE(f.function.empty());
+    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
+    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
+    // wrapped_by: one name or pattern, or several separated by "; " (one function behind several
+    // conventions, e.g. Bullet's getEulerZYX(solution_number) behind its two extrinsic xyz ones).
+    for (std::size_t from = 0; !f.wrapped_by.empty() && from != std::string::npos;) {
+      const std::size_t sep = f.wrapped_by.find("; ", from);
+      const std::string one = f.wrapped_by.substr(from, sep == std::string::npos ? std::string::npos : sep - from);
+      from = sep == std::string::npos ? sep : sep + 2;
+      const std::vector<std::string> matched = api_wrapped_names(one, names);
+      EXPECT_FALSE(matched.empty()) << "wrapped_by \"" << one << "\" is not a name of the backend";
+      claimed.insert(matched.begin(), matched.end());
+    }
+    // "path:line", or "path:first-last" for a declaration over several lines.
+    const std::size_t colon = f.header.rfind(':');
+    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
+    const std::string path = f.header.substr(0, colon), lines = f.header.substr(colon + 1);
+    const int first = std::stoi(lines);
+    const int last = lines.find('-') == std::string::npos ? first : std::stoi(lines.substr(lines.find('-') + 1));
+    ASSERT_GE(first, 1) << f.header;
+    ASSERT_GE(last, first) << f.header;
+    std::ifstream in(path.front() == '/' ? path : "/usr/include/" + path);
+    ASSERT_TRUE(in.good()) << "cannot open " << path;
+    std::string text, cited;
+    int read = 0;
+    while (read < last && std::getline(in, text))
+      if (++read >= first) cited += text;
+    ASSERT_EQ(read, last) << path << " has fewer lines";
+    const std::string id = without_blanks(api_identifier(f.function));
+    ASSERT_FALSE(id.empty());
+    EXPECT_NE(without_blanks(cited).find(id), std::string::npos)
+        << f.header << " reads \"" << cited << "\", which does not name " << id;
+  }
+  for (const std::string& n : names) {
+    if (composed.count(n) == 0) {
+      EXPECT_EQ(claimed.count(n), 1U) << n << " wraps no listed function";
+    }
+  }
+  for (const std::string& c : composed) {
+    EXPECT_EQ(names.count(c), 1U) << c << " is not a capability of the backend";
+    EXPECT_EQ(claimed.count(c), 0U) << c << " is composed, yet an entry claims it";
   }
 }
 

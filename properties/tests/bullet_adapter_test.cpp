@@ -62,76 +62,6 @@ class ORIENTCHECK_BULLET_SUITE : public ::testing::Test {};
 using Scalars = ::testing::Types<btScalar>;
 ORIENTCHECK_TYPED_TEST_SUITE(ORIENTCHECK_BULLET_SUITE, Scalars);
 
-// ---- api_functions() (backend.hpp, ApiFunction) --------------------------------------------
-// The identifier an ApiFunction names: the text before its first '(' or ',' (or the whole), after
-// the last "::", without template arguments ("Ogre::Quaternion::Slerp(t, p, q)" → "Slerp").
-inline std::string api_identifier(const std::string& function) {
-  std::string s = function.substr(0, std::min(function.find('('), function.find(',')));
-  if (const std::size_t lt = s.find('<'); lt != std::string::npos && s.compare(0, 8, "operator") != 0 &&
-                                          s.find("::operator") == std::string::npos)
-    s.erase(lt, s.find('>', lt) == std::string::npos ? std::string::npos : s.find('>', lt) - lt + 1);
-  if (const std::size_t c = s.rfind("::"); c != std::string::npos) s.erase(0, c + 2);
-  s.erase(s.find_last_not_of(' ') + 1);
-  return s;
-}
-
-/// Every api_functions() entry names a function, a header line "path:line" under /usr/include
-/// whose text contains the function's identifier (api_identifier), and exactly one of wrapped_by
-/// and reason; every wrapped_by is a capability of library_functions(), "interpolate[<name>]" of
-/// an interpolator, or "euler.to_quat[...]" / "euler.from_quat[...]" of a convention (with a
-/// from_quat) of the backend; and every capability, interpolator and Euler convention of the
-/// backend is claimed by some entry, so that nothing the backend calls is missing from the list —
-/// except the capabilities in `composed`, which the adapter builds from functions listed under other
-/// capabilities (a q·p·q⁻¹ sandwich of the library's product and inverse).
-template <class B>
-void expect_api_functions_consistent(const std::set<std::string>& composed = {}) {
-  std::set<std::string> targets;
-  for (const auto& kv : B::library_functions()) targets.insert(kv.first);
-  if constexpr (orientcheck::HasInterpolators<B>)
-    for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
-  if constexpr (orientcheck::HasEuler<B>)
-    for (const auto& c : B::euler_conventions()) {
-      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
-      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
-    }
-  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
-  ASSERT_FALSE(api.empty());
-  std::set<std::string> seen, claimed;
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function + " at " + f.header);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_TRUE(seen.insert(f.function).second) << "listed twice";
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "needs exactly one of wrapped_by / reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by \"" << f.wrapped_by << "\" is not in the backend";
-      claimed.insert(f.wrapped_by);
-    }
-    const std::size_t colon = f.header.rfind(':');
-    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
-    const int line = std::stoi(f.header.substr(colon + 1));
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
-    std::string text;
-    for (int i = 1; i <= line && std::getline(in, text); ++i) {
-    }
-    // Blanks removed on both sides: OSG writes "operator * (", the list "operator*(".
-    const auto squeeze = [](std::string t) {
-      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '\t'; }), t.end());
-      return t;
-    };
-    const std::string id = squeeze(api_identifier(f.function));
-    ASSERT_FALSE(id.empty());
-    EXPECT_NE(squeeze(text).find(id), std::string::npos) << "line " << line << " reads \"" << text << "\", not \"" << id
-                                                         << "\"";
-  }
-  for (const std::string& t : targets) {
-    if (composed.count(t) == 0) {
-      EXPECT_EQ(claimed.count(t), 1U) << t << " wraps no listed function";
-    }
-  }
-  for (const std::string& c : composed) EXPECT_EQ(targets.count(c), 1U) << c << " is not a capability of the backend";
-}
-
 /// Angles equal modulo 2π, component by component.
 template <class T>
 void expect_angles(const EulerAngles<T>& got, const EulerAngles<T>& want, T tolerance) {
@@ -352,7 +282,7 @@ BULLET_TEST(RotationVectorIsTheShortLogarithm) {
 // has, every header line names the function, and every capability is claimed.
 BULLET_TEST(ApiFunctionsAreConsistentWithTheBackend) {
   using B = orientcheck::backends::BulletBackend<TypeParam>;
-  expect_api_functions_consistent<B>();
+  orientcheck::adapter_test::expect_api_functions_consistent<B>();
   // The mapped functions by name (a swap of two entries would pass the generic check).
   const auto api = B::api_functions();
   const auto wrapped = [&api](const std::string& function) {
@@ -362,7 +292,8 @@ BULLET_TEST(ApiFunctionsAreConsistentWithTheBackend) {
   };
   EXPECT_EQ(wrapped("btQuaternion::slerp(const btQuaternion& q, const btScalar& t)"), "interpolate[slerp]");
   EXPECT_EQ(wrapped("quatRotate(const btQuaternion& rotation, const btVector3& v)"), "rotate");
-  EXPECT_EQ(wrapped("btMatrix3x3::setEulerZYX(eulerX, eulerY, eulerZ)"), "euler.to_quat[extrinsic xyz]");
+  EXPECT_EQ(wrapped("btMatrix3x3::setEulerZYX(eulerX, eulerY, eulerZ)"),
+            "euler.to_quat[extrinsic xyz]; euler.to_quat[extrinsic xyz #2]");  // both solutions of getEulerZYX
 #if defined(BT_USE_DOUBLE_PRECISION)
   EXPECT_EQ(wrapped("polarDecompose(const btMatrix3x3& a, btMatrix3x3& u, btMatrix3x3& h)"), "nearest_rotation");
 #else

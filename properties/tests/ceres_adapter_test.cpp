@@ -195,69 +195,10 @@ TYPED_TEST(CeresAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   expect_declared_bad_input_well_formed<B<TypeParam>>();
 }
 
-/// The api_functions() inventory (backend.hpp, ApiFunction): each entry has exactly one of
-/// wrapped_by / reason; each wrapped_by names a capability of library_functions(), an Euler
-/// convention or an interpolator of the backend; each capability is named by some entry; each
-/// header exists under /usr/include and has the cited line.
-template <class BK>
-void expect_api_functions_consistent() {
-  using T = typename BK::scalar;
-  std::set<std::string> targets;
-  for (const auto& [capability, fn] : BK::library_functions()) targets.insert(capability);
-  if constexpr (orientcheck::HasEuler<BK>)
-    for (const auto& c : BK::euler_conventions()) {
-      targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
-      if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
-    }
-  if constexpr (orientcheck::HasInterpolators<BK>)
-    for (const auto& m : BK::interpolators()) targets.insert("interpolate[" + m.name + "]");
-  std::set<std::string> used, names;
-  const auto api = BK::api_functions();
-  ASSERT_FALSE(api.empty());
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_TRUE(names.insert(f.function).second) << "listed twice";
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by names nothing the backend has: " << f.wrapped_by;
-      used.insert(f.wrapped_by);
-    }
-    const std::size_t colon = f.header.rfind(':');
-    ASSERT_NE(colon, std::string::npos) << f.header;
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << "no /usr/include/" << f.header.substr(0, colon);
-    const long line = std::stol(f.header.substr(colon + 1));
-    long n = 0;
-    for (std::string s; std::getline(in, s);) ++n;
-    EXPECT_GE(line, 1);
-    EXPECT_LE(line, n) << f.header;
-  }
-  for (const std::string& t : targets) EXPECT_EQ(used.count(t), 1U) << "no api_functions() entry is wrapped by " << t;
-  (void)sizeof(T);
-}
-
-TYPED_TEST(CeresAdapter, ApiFunctionsAreWrappedOrExplained) { expect_api_functions_consistent<B<TypeParam>>(); }
-
-// The cited header lines name the function they cite (a stale line number would not).
-TYPED_TEST(CeresAdapter, ApiFunctionLinesNameTheirFunction) {
-  for (const orientcheck::ApiFunction& f : B<TypeParam>::api_functions()) {
-    SCOPED_TRACE(f.function);
-    const std::size_t colon = f.header.rfind(':');
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    const long line = std::stol(f.header.substr(colon + 1));
-    std::string text;
-    for (long i = 1; i <= line && std::getline(in, text); ++i) {
-    }
-    // The first identifier after "ceres::" (and after "Class::" for a member), e.g.
-    // "QuaternionManifold::Plus / Minus" → the declaration line holds "QuaternionManifold" or "Plus".
-    std::string id = f.function.substr(f.function.find("::") + 2);
-    id = id.substr(0, id.find_first_of(" (,<"));
-    const std::size_t member = id.find("::");
-    const std::string cls = id.substr(0, member), fn = member == std::string::npos ? id : id.substr(member + 2);
-    EXPECT_TRUE(text.find(cls) != std::string::npos || text.find(fn) != std::string::npos)
-        << f.header << " reads \"" << text << "\"";
-  }
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent).
+TYPED_TEST(CeresAdapter, ApiFunctionsAreWrappedOrExplained) {
+  expect_api_functions_consistent<B<TypeParam>>();
 }
 
 }  // namespace

@@ -230,34 +230,12 @@ TYPED_TEST(CoinAdapter, SlerpEndpointsMidpointAndShortestPath) {
   expect_same_rotation(s.fn(a, a * q, T(0.5)), a * q45);
 }
 
-// Every api_functions() entry has exactly one of wrapped_by / reason, a header that exists, and a
-// wrapped_by that names a capability of library_functions() or an interpolator; every capability
-// is named by some entry.
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent): nearest_rotation is composed (its getTransform entry is wrapped by transform_compose).
 TYPED_TEST(CoinAdapter, ApiFunctionsAreWrappedOrExplained) {
   using B = orientcheck::backends::CoinBackend<TypeParam>;
-  std::set<std::string> targets;
-  for (const auto& [cap, fn] : B::library_functions()) targets.insert(cap);
-  for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
-  std::set<std::string> used;
-  const auto api = B::api_functions();
-  // A floor, not a tolerance: the inventory has 45 to 57 entries; far fewer means some were lost.
-  EXPECT_GT(api.size(), 40U);
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    const std::string path = f.header.substr(0, f.header.find(':'));
-    EXPECT_TRUE(std::ifstream("/usr/include/" + path).good()) << f.header;
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "unknown capability " << f.wrapped_by;
-      used.insert(f.wrapped_by);
-    }
-  }
-  // (getTransform's one entry names transform_compose; nearest_rotation and transform_inverse also call it.)
-  for (const auto& [cap, fn] : B::library_functions()) {
-    if (cap == "nearest_rotation") continue;
-    EXPECT_EQ(used.count(cap), 1U) << cap << " is not in api_functions()";
-  }
+  EXPECT_GT(B::api_functions().size(), 40U);  // a floor, not a tolerance: the inventory has 45 to 57 entries
+  orientcheck::adapter_test::expect_api_functions_consistent<B>({"nearest_rotation"});
 }
 
 TYPED_TEST(CoinAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {

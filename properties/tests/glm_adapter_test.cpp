@@ -56,94 +56,6 @@ void expect_same_rotation(const Quat<T>& a, const Quat<T>& b) {
   EXPECT_LE(orient::angle_between(a, b), T(64) * std::numeric_limits<T>::epsilon());
 }
 
-// ---- api_functions() inventory (backend.hpp, ApiFunction) ----------------------------------------
-// The names a wrapped_by may use: the capabilities of library_functions(), "interpolate[<name>]" of
-// each interpolator, "euler.to_quat[<name>]" / "euler.from_quat[<name>]" of each Euler convention
-// (orient::name of its sequence, " #2" for a second convention of the same sequence, as the
-// catalogue names its properties).
-template <class B>
-std::set<std::string> api_wrapper_names() {
-  std::set<std::string> names;
-  for (const auto& [capability, function] : B::library_functions()) names.insert(capability);
-  if constexpr (orientcheck::HasInterpolators<B>)
-    for (const auto& m : B::interpolators()) names.insert("interpolate[" + m.name + "]");
-  if constexpr (orientcheck::HasEuler<B>) {
-    const auto cs = B::euler_conventions();
-    for (std::size_t i = 0; i < cs.size(); ++i) {
-      std::string n(orient::name(cs[i].sequence));
-      int same = 1;
-      for (std::size_t j = 0; j < i; ++j)
-        if (cs[j].sequence == cs[i].sequence) ++same;
-      if (same > 1) n += " #" + std::to_string(same);
-      names.insert("euler.to_quat[" + n + "]");
-      if (cs[i].from_quat) names.insert("euler.from_quat[" + n + "]");
-    }
-  }
-  return names;
-}
-/// The identifier an entry's cited header line must contain: the function's name before its
-/// argument list, first of "a / b" alternatives, without template arguments and qualification
-/// ("Eigen::QuaternionBase::slerp" -> "slerp", "glm::qua operator*(qua, qua)" -> "operator*").
-inline std::string api_key(std::string f) {
-  f = f.substr(0, f.find('('));
-  f = f.substr(0, f.find(" / "));
-  f = f.substr(0, f.find('/'));
-  std::string plain;
-  int depth = 0;
-  for (const char c : f) {
-    if (c == '<') ++depth;
-    else if (c == '>') --depth;
-    else if (depth == 0) plain += c;
-  }
-  plain.erase(plain.find_last_not_of(' ') + 1);
-  if (const std::size_t q = plain.rfind("::"); q != std::string::npos) plain.erase(0, q + 2);
-  if (const std::size_t sp = plain.rfind(' '); sp != std::string::npos) plain.erase(0, sp + 1);
-  return plain;
-}
-inline std::string without_blanks(std::string s) {
-  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c) != 0; }), s.end());
-  return s;
-}
-/// Every entry has exactly one of wrapped_by / reason; a wrapped_by names a capability of
-/// library_functions(), an interpolator or an Euler convention of B; the header "path:line" exists
-/// under /usr/include and that line names the function (api_key); no entry is listed twice; every
-/// interpolator wraps at least one listed function.
-template <class B>
-void expect_api_functions_consistent() {
-  const std::set<std::string> names = api_wrapper_names<B>();
-  const std::vector<orientcheck::ApiFunction> api = B::api_functions();
-  ASSERT_FALSE(api.empty());
-  std::set<std::string> seen, used;
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function + " @ " + f.header);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(names.count(f.wrapped_by), 1U) << "wrapped_by '" << f.wrapped_by << "' is no capability of the backend";
-      used.insert(f.wrapped_by);
-    }
-    EXPECT_TRUE(seen.insert(f.function + " @ " + f.header).second) << "listed twice";
-    const std::size_t colon = f.header.rfind(':');
-    ASSERT_NE(colon, std::string::npos) << "header is not path:line";
-    const int line = std::stoi(f.header.substr(colon + 1));
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << "cannot open /usr/include/" << f.header.substr(0, colon);
-    std::string text;
-    int read = 0;
-    while (read < line && std::getline(in, text)) ++read;
-    ASSERT_EQ(read, line) << "the header has fewer lines";
-    const std::string key = api_key(f.function);
-    ASSERT_FALSE(key.empty());
-    EXPECT_NE(without_blanks(text).find(without_blanks(key)), std::string::npos)
-        << f.header << " reads \"" << text << "\", which does not name " << key;
-  }
-  if constexpr (orientcheck::HasInterpolators<B>) {
-    for (const auto& m : B::interpolators()) {
-      EXPECT_EQ(used.count("interpolate[" + m.name + "]"), 1U) << "interpolator " << m.name << " wraps no listed function";
-    }
-  }
-}
-
 TYPED_TEST(GlmAdapter, NinetyAboutZMapsXToY) {
   using T = TypeParam;
   using B = orientcheck::backends::GlmBackend<T>;
@@ -357,7 +269,8 @@ TYPED_TEST(GlmAdapter, TransformsScaleAndRotateThenTranslateAndComposeRightFirst
 }
 
 TYPED_TEST(GlmAdapter, ApiFunctionsAreWrappedOrGiveAReason) {
-  expect_api_functions_consistent<orientcheck::backends::GlmBackend<TypeParam>>();
+  orientcheck::adapter_test::expect_api_functions_consistent<orientcheck::backends::GlmBackend<TypeParam>>(
+      {"rotate_sandwich"});  // operator*(qua, qua) and inverse(qua), each listed under its own capability
 }
 
 TYPED_TEST(GlmAdapter, MatrixLerpIsElementwiseFromTheFirstMatrix) {

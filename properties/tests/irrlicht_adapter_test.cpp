@@ -264,38 +264,12 @@ TYPED_TEST(IrrlichtAdapter, MatrixLerpIsElementwise) {
   expect_matrix(B::lerp_matrices(a, b, T(0.5)), Mat3<T>::from_rows({T(0.5), T(-0.5), 0}, {T(0.5), T(0.5), 0}, {0, 0, 1}));
 }
 
-// Every api_functions() entry has exactly one of wrapped_by / reason, a header that exists, and a
-// wrapped_by that names a capability of library_functions(), an interpolator or an Euler convention.
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent): conjugate is makeInverse, whose entry is wrapped by inverse.
 TYPED_TEST(IrrlichtAdapter, ApiFunctionsAreWrappedOrExplained) {
   using B = orientcheck::backends::IrrlichtBackend<TypeParam>;
-  std::set<std::string> targets;
-  for (const auto& [cap, fn] : B::library_functions()) targets.insert(cap);
-  for (const auto& m : B::interpolators()) targets.insert("interpolate[" + m.name + "]");
-  for (const auto& c : B::euler_conventions()) {
-    targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
-    if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
-  }
-  std::set<std::string> used;
-  const auto api = B::api_functions();
-  // A floor, not a tolerance: the inventory has 45 to 57 entries; far fewer means some were lost.
-  EXPECT_GT(api.size(), 40U);
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    const std::string path = f.header.substr(0, f.header.find(':'));
-    EXPECT_TRUE(std::ifstream("/usr/include/" + path).good()) << f.header;
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "unknown capability " << f.wrapped_by;
-      used.insert(f.wrapped_by);
-    }
-  }
-  // And every capability the backend defines is some listed function's.
-  // (conjugate is makeInverse too, whose entry says inverse.)
-  for (const auto& [cap, fn] : B::library_functions()) {
-    if (cap == "conjugate") continue;
-    EXPECT_EQ(used.count(cap), 1U) << cap << " is not in api_functions()";
-  }
+  EXPECT_GT(B::api_functions().size(), 40U);  // a floor, not a tolerance: the inventory has 45 to 57 entries
+  orientcheck::adapter_test::expect_api_functions_consistent<B>({"conjugate"});
 }
 
 TYPED_TEST(IrrlichtAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {

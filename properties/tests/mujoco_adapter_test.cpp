@@ -145,27 +145,13 @@ TYPED_TEST(MujocoAdapter, AxisAngleAndRotationVector) {
   expect_quat(B<T>::from_rotation_vector(Vec3<T>{0, 0, 0}), Quat<T>::identity());
 }
 
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent); every entry is in mujoco.h.
 TYPED_TEST(MujocoAdapter, ApiFunctionsAreWrappedOrExplained) {
-  using T = TypeParam;
-  const auto lib = B<T>::library_functions();
-  const auto api = B<T>::api_functions();
-  EXPECT_GE(api.size(), 30U);
-  std::set<std::string> wrapped;
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_EQ(f.header.rfind("mujoco/mujoco.h:", 0), 0U) << f.header;
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by and reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(lib.count(f.wrapped_by), 1U) << "wrapped_by names no capability of library_functions()";
-      wrapped.insert(f.wrapped_by);
-    }
-    // The cited line of the installed header declares the (first) function named.
-    const std::string first = f.function.substr(0, f.function.find_first_of(", "));
-    expect_quoted(f.header + ": " + first);
-  }
-  // Every capability defined is the wrapper of some listed library function.
-  for (const auto& [capability, functions] : lib) EXPECT_EQ(wrapped.count(capability), 1U) << capability;
+  EXPECT_GE(B<TypeParam>::api_functions().size(), 30U);
+  for (const orientcheck::ApiFunction& f : B<TypeParam>::api_functions())
+    EXPECT_EQ(f.header.rfind("mujoco/mujoco.h:", 0), 0U) << f.function << " at " << f.header;
+  expect_api_functions_consistent<B<TypeParam>>();
 }
 
 TYPED_TEST(MujocoAdapter, NothingDeclared) {

@@ -235,51 +235,10 @@ TYPED_TEST(OdeAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   expect_declared_bad_input_well_formed<B>();
 }
 
-/// The api_functions() inventory (backend.hpp, ApiFunction): each entry has exactly one of
-/// wrapped_by / reason; each wrapped_by names a capability of library_functions(), an Euler
-/// convention or an interpolator of the backend; each capability is named by some entry; each
-/// header exists under /usr/include and has the cited line, which names the function.
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent).
 TYPED_TEST(OdeAdapter, ApiFunctionsAreWrappedOrExplained) {
-  std::set<std::string> targets;
-  for (const auto& [capability, fn] : B::library_functions()) targets.insert(capability);
-  for (const auto& c : B::euler_conventions()) {
-    targets.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
-    if (c.from_quat) targets.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
-  }
-  std::set<std::string> used, names;
-  const auto api = B::api_functions();
-  ASSERT_FALSE(api.empty());
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_TRUE(names.insert(f.function).second) << "listed twice";
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(targets.count(f.wrapped_by), 1U) << "wrapped_by names nothing the backend has: " << f.wrapped_by;
-      used.insert(f.wrapped_by);
-    }
-    const std::size_t colon = f.header.rfind(':');
-    ASSERT_NE(colon, std::string::npos) << f.header;
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << "no /usr/include/" << f.header.substr(0, colon);
-    const long line = std::stol(f.header.substr(colon + 1));
-    std::string text;
-    for (long i = 1; i <= line && std::getline(in, text); ++i) {
-    }
-    // The cited line names the entry's first function ("dBody::setRotation" → "setRotation";
-    // "dMULTIPLY0_331, ..." → "dMULTIPLY0_331").
-    std::string id = f.function.substr(0, f.function.find_first_of(" (,/"));
-    if (const std::size_t m = id.find("::"); m != std::string::npos) id = id.substr(m + 2);
-    EXPECT_NE(text.find(id), std::string::npos) << f.header << " reads \"" << text << "\", not " << id;
-  }
-  // Each capability is wrapped_by an entry, or (a composite such as rotate = dRfromQ +
-  // dMultiply0_331) its library_functions() text names a listed function.
-  for (const auto& [capability, fns] : B::library_functions()) {
-    if (used.count(capability) != 0) continue;
-    bool named = false;
-    for (const orientcheck::ApiFunction& f : api)
-      named = named || fns.find(f.function.substr(0, f.function.find_first_of(" ("))) != std::string::npos;
-    EXPECT_TRUE(named) << "no api_functions() entry is wrapped by " << capability << " or named in " << fns;
-  }
+  expect_api_functions_consistent<B>({"rotate"});  // dRfromQ then dMultiply0_331, listed under to_matrix and matrix_apply
 }
 
 }  // namespace

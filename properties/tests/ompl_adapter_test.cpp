@@ -167,37 +167,10 @@ TYPED_TEST(OmplAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {
   expect_declared_conventions_well_formed(B<TypeParam>::declared_conventions());
 }
 
-// Every api_functions() entry has exactly one of wrapped_by / reason; every wrapped_by names a
-// capability of library_functions() or "interpolate[<name>]" of an interpolator (OMPL has no
-// Euler convention); the cited header exists under /usr/include and has that line.
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent).
 TYPED_TEST(OmplAdapter, ApiFunctionsAreWrappedOrExplained) {
-  using T = TypeParam;
-  const auto api = B<T>::api_functions();
-  ASSERT_FALSE(api.empty());
-  std::set<std::string> known;
-  for (const auto& [capability, functions] : B<T>::library_functions()) known.insert(capability);
-  for (const auto& m : B<T>::interpolators()) known.insert("interpolate[" + m.name + "]");
-  std::set<std::string> used;
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_EQ(known.count(f.wrapped_by), 1U) << "unknown capability " << f.wrapped_by;
-      used.insert(f.wrapped_by);
-    }
-    const std::size_t colon = f.header.rfind(':');
-    ASSERT_NE(colon, std::string::npos) << f.header;
-    const int line = std::stoi(f.header.substr(colon + 1));
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << "cannot open " << f.header;
-    std::string text;
-    int n = 0;
-    while (n < line && std::getline(in, text)) ++n;
-    EXPECT_EQ(n, line) << f.header << " has fewer lines";
-  }
-  // Every capability the adapter defines is backed by an inventoried function.
-  EXPECT_EQ(used, known);
+  expect_api_functions_consistent<B<TypeParam>>();
 }
 
 }  // namespace

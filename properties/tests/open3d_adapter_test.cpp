@@ -135,53 +135,11 @@ TYPED_TEST(Open3dAdapter, NearestRotationByPointToPointRegistration) {
   expect_matrix(B<T>::nearest_rotation(m), orient::nearest_rotation(m));
 }
 
-// api_functions(): each entry has exactly one of wrapped_by / reason, a header under /usr/include
-// that exists, and each wrapped_by names a capability of library_functions(), or an Euler
-// convention of the backend (with from_quat for euler.from_quat[...]).
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent): rotate is GetRotationMatrixFromQuaternion then PointCloud::Rotate, entries wrapped by to_matrix and matrix_apply.
 TYPED_TEST(Open3dAdapter, ApiFunctionsAreWrappedOrExplained) {
-  using T = TypeParam;
-  const auto lf = B<T>::library_functions();
-  std::map<std::string, bool> euler;  // name → has from_quat
-  for (const auto& c : B<T>::euler_conventions()) euler[std::string(orient::name(c.sequence))] = static_cast<bool>(c.from_quat);
-  const auto api = B<T>::api_functions();
-  EXPECT_GE(api.size(), 25U);
-  std::set<std::string> wrapped;
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by / reason";
-    const std::string path = f.header.substr(0, f.header.find(':'));
-    EXPECT_TRUE(std::ifstream("/usr/include/" + path).good()) << f.header;
-    if (f.wrapped_by.empty()) continue;
-    wrapped.insert(f.wrapped_by);
-    const std::string& w = f.wrapped_by;
-    const auto open = w.find('[');
-    if (open == std::string::npos) {
-      EXPECT_EQ(lf.count(w), 1U) << w << " is not in library_functions()";
-      continue;
-    }
-    ASSERT_EQ(w.back(), ']') << w;
-    const std::string kind = w.substr(0, open), conv = w.substr(open + 1, w.size() - open - 2);
-    ASSERT_TRUE(kind == "euler.to_quat" || kind == "euler.from_quat") << w;
-    ASSERT_EQ(euler.count(conv), 1U) << "no Euler convention " << conv;
-    if (kind == "euler.from_quat") {
-      EXPECT_TRUE(euler[conv]) << conv << " has no from_quat";
-    }
-  }
-  // Every capability and every Euler function the backend defines is reached from the inventory.
-  // rotate is the composition GetRotationMatrixFromQuaternion + PointCloud::Rotate, whose two
-  // entries are wrapped by to_matrix and matrix_apply: it is reached through them.
-  for (const auto& [cap, fn] : lf) {
-    if (cap == "rotate") {
-      EXPECT_EQ(wrapped.count("to_matrix") + wrapped.count("matrix_apply"), 2U);
-      continue;
-    }
-    EXPECT_EQ(wrapped.count(cap), 1U) << cap << " (" << fn << ") is not in api_functions()";
-  }
-  for (const auto& [conv, has_from] : euler) {
-    EXPECT_EQ(wrapped.count("euler.to_quat[" + conv + "]"), 1U) << conv;
-    EXPECT_EQ(wrapped.count("euler.from_quat[" + conv + "]"), has_from ? 1U : 0U) << conv;
-  }
+  EXPECT_GE(B<TypeParam>::api_functions().size(), 25U);
+  expect_api_functions_consistent<B<TypeParam>>({"rotate"});
 }
 
 TYPED_TEST(Open3dAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {

@@ -305,41 +305,11 @@ TEST(OpenCVAdapterDouble, SplineOfTwoKeysIsATimeWarpedSlerp) {
   EXPECT_EQ(found, 1);
 }
 
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent).
 TYPED_TEST(OpenCVAdapter, ApiFunctionsEachWrappedOrExplained) {
-  using T = TypeParam;
-  const auto lf = B<T>::library_functions();
-  std::set<std::string> names;
-  for (const auto& [k, fn] : lf) names.insert(k);
-  for (const auto& m : B<T>::interpolators()) names.insert("interpolate[" + m.name + "]");
-  for (const auto& c : B<T>::euler_conventions()) {
-    names.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
-    if (c.from_quat) names.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
-  }
-  const auto api = B<T>::api_functions();
-  EXPECT_GE(api.size(), 90U);  // 42 + 48 Euler entries + the 3–4 slerp-family entries
-  std::set<std::string> wrapped;
-  for (const auto& a : api) {
-    SCOPED_TRACE(a.function);
-    EXPECT_FALSE(a.function.empty());
-    EXPECT_NE(a.wrapped_by.empty(), a.reason.empty()) << "exactly one of wrapped_by / reason";
-    if (!a.wrapped_by.empty()) {
-      EXPECT_EQ(names.count(a.wrapped_by), 1U) << "wrapped_by names no capability: " << a.wrapped_by;
-      wrapped.insert(a.wrapped_by);
-    }
-    // The header exists and has that line: "path:line" or "path:first-last".
-    const std::size_t colon = a.header.find(':');
-    ASSERT_NE(colon, std::string::npos) << a.header;
-    std::ifstream in("/usr/include/" + a.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << a.header;
-    const std::string lines = a.header.substr(colon + 1);
-    const int last = std::stoi(lines.substr(lines.find('-') == std::string::npos ? 0 : lines.find('-') + 1));
-    int n = 0;
-    std::string line;
-    while (std::getline(in, line)) ++n;
-    EXPECT_LE(last, n) << a.header;
-  }
-  // Every capability and every interpolator/convention is named by some inventory entry.
-  for (const std::string& n : names) EXPECT_EQ(wrapped.count(n), 1U) << n << " wraps no listed function";
+  EXPECT_GE(B<TypeParam>::api_functions().size(), 90U);  // 42 + 48 Euler entries + the 3-4 slerp-family entries
+  orientcheck::adapter_test::expect_api_functions_consistent<B<TypeParam>>();
 }
 
 TYPED_TEST(OpenCVAdapter, DeclaredConventionsHaveKnownKeysAndQuotedEvidence) {

@@ -220,44 +220,11 @@ TYPED_TEST(SimbodyAdapter, EulerOutputsInOrientsRanges) {
   }
 }
 
+// The api_functions() inventory agrees with the backend (adapter_test_support.hpp,
+// expect_api_functions_consistent): rotate is Rotation_(q) then the Mat33 product, entries wrapped by to_matrix and matrix_apply.
 TYPED_TEST(SimbodyAdapter, ApiFunctionsAreWrappedOrExplained) {
-  using T = TypeParam;
-  const auto lib = B<T>::library_functions();
-  std::set<std::string> euler;
-  for (const auto& c : B<T>::euler_conventions()) {
-    euler.insert("euler.to_quat[" + std::string(orient::name(c.sequence)) + "]");
-    euler.insert("euler.from_quat[" + std::string(orient::name(c.sequence)) + "]");
-  }
-  const auto api = B<T>::api_functions();
-  EXPECT_GE(api.size(), 40U);
-  std::set<std::string> wrapped;
-  for (const orientcheck::ApiFunction& f : api) {
-    SCOPED_TRACE(f.function);
-    EXPECT_FALSE(f.function.empty());
-    EXPECT_NE(f.wrapped_by.empty(), f.reason.empty()) << "exactly one of wrapped_by and reason";
-    if (!f.wrapped_by.empty()) {
-      EXPECT_TRUE(lib.count(f.wrapped_by) == 1 || euler.count(f.wrapped_by) == 1)
-          << f.wrapped_by << " is no capability of library_functions() and no Euler convention";
-      wrapped.insert(f.wrapped_by);
-    }
-    // "path:line" of an installed header, the line within the file.
-    const std::size_t colon = f.header.find(':');
-    ASSERT_NE(colon, std::string::npos) << f.header;
-    std::ifstream in("/usr/include/" + f.header.substr(0, colon));
-    ASSERT_TRUE(in.good()) << f.header;
-    const int line = std::stoi(f.header.substr(colon + 1));
-    int n = 0;
-    for (std::string text; std::getline(in, text);) ++n;
-    EXPECT_GE(line, 1);
-    EXPECT_LE(line, n) << f.header;
-  }
-  // Every capability that calls one library function of its own is the wrapper of a listed entry
-  // (rotate is Rotation_(q) then the Mat33 product, both listed under to_matrix and matrix_apply).
-  for (const auto& [capability, functions] : lib) {
-    if (capability != "rotate") {
-      EXPECT_EQ(wrapped.count(capability), 1U) << capability;
-    }
-  }
+  EXPECT_GE(B<TypeParam>::api_functions().size(), 40U);
+  expect_api_functions_consistent<B<TypeParam>>({"rotate"});
 }
 
 TYPED_TEST(SimbodyAdapter, DeclarationsAreQuoted) {

@@ -117,7 +117,12 @@ struct DeclaredConvention {
 struct ApiFunction {
   std::string function;    // "cv::Quat<T>::toRotMat3x3"
   std::string header;      // "opencv4/opencv2/core/quaternion.hpp:512" (path under /usr/include)
-  std::string wrapped_by;  // capability, or empty
+  /// capability, "interpolate[<name>]", "euler.to_quat[<sequence>]" / "euler.from_quat[<sequence>]",
+  /// or empty; for one function that stands for a family of conventions (the axis order an
+  /// argument), a pattern with '*' for the axis letters: "euler.from_quat[intrinsic *]" (" #2"
+  /// after it for a second convention of the same sequences); several, separated by "; ", for
+  /// one function behind several conventions
+  std::string wrapped_by;
   std::string reason;      // why not wrapped (empty when wrapped_by is set)
 };
 
