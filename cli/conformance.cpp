@@ -462,18 +462,6 @@ Result crashed_result(const Backend& b, const Property& p, const std::string& cr
   return r;
 }
 
-/// Writes all of `bytes` to fd (false if the pipe broke).
-bool write_all(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 /// A law running in its child process: the pipe its Result comes back through.
 struct Child {
   pid_t pid = -1;
@@ -502,7 +490,7 @@ bool start_child(Child& c, const Backend& b, const Property& p, const rc::detail
     ::alarm(crash_isolation_timeout_seconds);
     ResultWriter w;
     w.put(run_one(b, p, params, o));
-    const bool sent = write_all(fds[1], w.bytes);
+    const bool sent = output_detail::write_all(fds[1], w.bytes);  // output_files.hpp
     ::close(fds[1]);
     ::_exit(sent ? 0 : 3);  // no atexit handlers, no flushing of the parent's buffers
   }
