@@ -34,6 +34,16 @@ target_include_directories(orient_core INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_compile_features(orient_core INTERFACE cxx_std_20)
 
+# ---- the method catalogue: lib/'s interpolation methods and their metadata (methods/) ---------
+# Header-only, depends on lib/ only; the accuracy engine, the property catalogue, the fits and
+# the report all take their list of methods from it.
+add_library(orientcheck_methods INTERFACE)
+add_library(orientcheck::methods ALIAS orientcheck_methods)
+target_include_directories(orientcheck_methods INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/methods/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(orientcheck_methods INTERFACE orient::core)
+
 # ---- linker: GNU gold where the compiler takes it -----------------------------------------------
 # The links are a tenth of a build's time with the default linker (bin/orientcheck: 2.6 s with
 # ld.bfd, 0.8 s with gold, measured); gold ships with binutils, so g++ always has it on Debian.
@@ -74,12 +84,15 @@ find_package(MPFR REQUIRED)   # cmake/FindMPFR.cmake: MPFR, MPFI and GMP (no CMa
 include(GoogleTest)
 enable_testing()
 
-# orientcheck_gtest(<target> [PROPERTIES ...] [DISCOVERY_TIMEOUT s] [SANITIZED_SHARDS n]): the
-# CTest tests of a GoogleTest binary. Normally one CTest test per GoogleTest test
+# orientcheck_gtest(<target> [PROPERTIES ...] [DISCOVERY_TIMEOUT s] [SHARDS n] [SANITIZED_SHARDS n]):
+# the CTest tests of a GoogleTest binary. Normally one CTest test per GoogleTest test
 # (gtest_discover_tests). In a sanitizer build, one CTest test for the whole binary, or n
 # (GoogleTest's own sharding) for a long one: a sanitized process takes ~0.5 s to start (seen:
 # 2964 tests of 0.5 s each, 12 min on 2 cores, almost all of it start-up), and the binary
-# reports which of its tests failed.
+# reports which of its tests failed. SHARDS n does the same in the normal build, for a binary
+# whose start-up is a large part of each test (core_properties_test registers 4020 properties
+# before it runs one: 0.08 s per process, 5.4 min of CPU over its tests one per process, against
+# 4.8 min for all of them in 2 processes).
 #
 # A test binary's own files are compiled at -O1 in a Release build (ORIENTCHECK_TEST_OPTIMIZATION):
 # they hold the test cases, while the code they test (the catalogue, the accuracy engine, the
@@ -94,12 +107,14 @@ function(orientcheck_test_optimization target)
   endif()
 endfunction()
 function(orientcheck_gtest target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DISCOVERY_TIMEOUT;SANITIZED_SHARDS" "PROPERTIES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DISCOVERY_TIMEOUT;SHARDS;SANITIZED_SHARDS" "PROPERTIES")
   orientcheck_test_optimization(${target})
-  if(ORIENTCHECK_SANITIZE)
+  if(ORIENTCHECK_SANITIZE OR arg_SHARDS)
     set(shards 1)
-    if(arg_SANITIZED_SHARDS)
+    if(ORIENTCHECK_SANITIZE AND arg_SANITIZED_SHARDS)
       set(shards ${arg_SANITIZED_SHARDS})
+    elseif(NOT ORIENTCHECK_SANITIZE)
+      set(shards ${arg_SHARDS})
     endif()
     math(EXPR last "${shards} - 1")
     foreach(i RANGE 0 ${last})
@@ -131,6 +146,7 @@ target_link_libraries(orientcheck_multiprecision INTERFACE Boost::headers MPFR::
 
 if(ORIENTCHECK_BUILD_CORE_TESTS)
   add_subdirectory(lib/tests)
+  add_subdirectory(methods/tests)
 endif()
 if(ORIENTCHECK_BUILD_PROPERTIES)
   add_subdirectory(properties)

@@ -358,10 +358,10 @@ void benchmark_one(const acc::Method& m, const acc::Interp<T>& f, const std::str
     const auto r = f(s.p, s.q, s.t);
     const auto ps = acc::slerp_reference_mpfr<acc::reference_digits>(s.p, s.q, s.t, orient::Path::shortest);
     double e = angle_error_against(ps.value, r);
-    // The same tie zone as the engine (study.hpp): either arc within |p.q| <= 4 eps_T.
-    const double d = static_cast<double>(orient::dot(s.p, s.q)) /
-                     (static_cast<double>(orient::norm(s.p)) * static_cast<double>(orient::norm(s.q)));
-    if (std::fabs(d) <= 8 * static_cast<double>(std::numeric_limits<T>::epsilon())) {
+    // The engine's tie zone (study.hpp, in_tie_zone): either arc counts there.
+    const long double d = static_cast<long double>(orient::dot(s.p, s.q)) /
+                          (static_cast<long double>(orient::norm(s.p)) * static_cast<long double>(orient::norm(s.q)));
+    if (acc::in_tie_zone<T>(d)) {
       const orient::Quat<T> far_end = ps.flipped ? s.q : orient::Quat<T>(-s.q);
       e = std::min(e, angle_error_against(acc::slerp_reference_mpfr<acc::reference_digits>(s.p, far_end, s.t, orient::Path::as_given).value, r));
     }
@@ -469,6 +469,35 @@ bool parse_shard(const std::string& s, int& i, int& n) {
   return true;
 }
 
+/// The "methods" section of the accuracy JSON: the method catalogue's metadata of every method
+/// measured (accuracy/README.md, "The JSON"), and the name and functions of a library's method.
+json methods_json(const std::vector<const acc::Method*>& chosen) {
+  json out = json::array();
+  for (const acc::Method* m : chosen) {
+    json j;
+    j["name"] = m->name;
+    if (const orientcheck::methods::MethodInfo* info = m->info) {
+      j["family"] = std::string(orientcheck::methods::family_info(info->family).id);
+      j["degree"] = info->degree;
+      j["variant"] = info->variant;
+      j["functions"] = info->functions;
+      j["formula"] = info->formula;
+      j["source"] = info->source;
+      j["constants"] = info->constants;
+      const auto& t = info->traits;
+      j["traits"] = {{"normalizes", t.normalizes}, {"shortest_path", t.shortest_path}, {"exact_slerp", t.exact_slerp},
+                     {"symmetric", t.symmetric},   {"monotone", t.monotone},           {"endpoints", t.endpoints},
+                     {"linear_blend", t.linear_blend}, {"known_defective", t.known_defective}};
+    } else {
+      j["family"] = "library";
+      j["functions"] = m->functions;
+      j["traits"] = {{"normalizes", m->normalizes}, {"shortest_path", m->shortest_path}, {"exact_slerp", m->exact_slerp}};
+    }
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 int run_accuracy(AccuracyOptions o) {
   std::vector<std::string> unknown;
   const auto chosen = acc::select_methods(o.methods, unknown);
@@ -565,6 +594,7 @@ int run_accuracy(AccuracyOptions o) {
   json doc;
   doc["schema"] = schema_id;
   doc["provenance"] = provenance(o);
+  doc["methods"] = methods_json(chosen);
   doc["results"] = results;
   if (!drift.empty()) doc["drift"] = drift;
   return emit(o, doc);
@@ -588,8 +618,8 @@ std::string without_shard(std::string command) {
 int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
   std::map<std::string, acc::StudyResult> merged;
   std::vector<std::string> order;
-  json prov, drift;
-  nlohmann::json parameters;
+  json prov, drift, methods;
+  nlohmann::json parameters, method_set;  // unordered: key order is not part of a file's meaning
   std::uint64_t seed = 0;
   // The inputs must be the N distinct shards of one run: same parameters, same N, each i once.
   int shards = 0;
@@ -626,6 +656,8 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
       if (!shard_file[static_cast<std::size_t>(i)].empty())
         throw std::runtime_error("is shard " + shard + " again (already given as " + shard_file[static_cast<std::size_t>(i)] + ")");
       shard_file[static_cast<std::size_t>(i)] = files[k];
+      if (k == 0) methods = doc.at("methods"), method_set = nlohmann::json::parse(methods.dump());
+      else if (nlohmann::json::parse(doc.at("methods").dump()) != method_set) throw std::runtime_error("measured other methods than " + files[0] + " (its \"methods\" differ)");
       if (doc.contains("drift")) {
         if (!drift.is_null()) throw std::runtime_error("has a drift study, and so has an earlier shard (only shard 0 computes it)");
         drift = doc.at("drift");
@@ -679,6 +711,7 @@ int run_merge(const std::vector<std::string>& files, const AccuracyOptions& o) {
   prov["command"] = without_shard(prov.at("command").get<std::string>());
   prov["merged_from"] = std::to_string(shards) + " shards";
   doc["provenance"] = prov;
+  doc["methods"] = methods;
   doc["results"] = results;
   if (!drift.is_null()) doc["drift"] = drift;
   return emit(o, doc);

@@ -37,6 +37,7 @@
 #include "orientcheck/accuracy/methods.hpp"
 #include "orientcheck/accuracy/stats.hpp"
 #include "orientcheck/accuracy/study.hpp"
+#include "orientcheck/methods/catalogue.hpp"
 
 namespace orientcheck::cli {
 namespace {
@@ -167,9 +168,10 @@ std::map<std::string, BenchRow> bench_rows(const json& bench) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// One style per method, the same in every plot: a hue per family (greens: Eberly 2011, blues:
-// Eberly 2023 revised, magentas: Eberly restricted, purples: polyslerp, oranges: Kapoulkine,
-// reds: Blow), light to dark with the degree; "_notebook" and lerp / slerp_textbook dashed.
+// One style per method, the same in every plot, from the method catalogue (methods/): a hue per
+// family (greens: Eberly 2011, blues: Eberly 2023 revised, magentas: Eberly restricted, purples:
+// polyslerp, oranges: Kapoulkine), light to dark with the catalogue's degree; in the families
+// without degrees a colour for the main member and one for its variant; variants dashed.
 
 struct Style {
   std::string colour;
@@ -193,37 +195,48 @@ std::string gradient(std::string_view light, std::string_view dark, double f) {
   return fmt::format("#{:02x}{:02x}{:02x}", mixc(a.r, b.r), mixc(a.g, b.g), mixc(a.b, b.b));
 }
 
-/// The number after `prefix` in `name` (e.g. 8 in "eberly_8"), if the rest is all digits.
-std::optional<int> suffix_number(const std::string& name, std::string_view prefix) {
-  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
-  int v = 0;
-  const char* b = name.data() + prefix.size();
-  const char* e = name.data() + name.size();
-  const auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e) return std::nullopt;
-  return v;
+/// A family's colours: a ramp light → dark over its degrees, or (ramp empty) the main member's
+/// colour and dash and the variant's colour.
+struct Palette {
+  std::string_view light, dark;
+  std::string_view main, variant;
+  int main_dash = 1;
+};
+Palette palette(methods::Family f) {
+  using F = methods::Family;
+  switch (f) {
+    case F::linear: return {"", "", "#b8860b", "#b8860b"};
+    case F::exact_slerp: return {"", "", "#000000", "#737373"};
+    case F::blow: return {"", "", "#e31a1c", "#a50f15"};
+    case F::kapoulkine: return {"#fd8d3c", "#7f2704", "", ""};
+    case F::polyslerp: return {"#9e9ac8", "#3f007d", "", ""};
+    case F::eberly_2011: return {"#74c476", "#00441b", "", ""};
+    case F::eberly_revised: return {"#6baed6", "#08306b", "", ""};
+    case F::eberly_restricted: return {"#f768a1", "#49006a", "", ""};
+    case F::defective: return {"", "", "#969696", "#969696", 4};
+  }
+  return {"", "", "#7f7f7f", "#7f7f7f"};
+}
+
+/// The smallest and largest degree among the catalogue's members of a family.
+std::pair<int, int> degree_range(methods::Family f) {
+  int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+  for (const methods::MethodInfo& m : methods::catalogue())
+    if (m.family == f) lo = std::min(lo, m.degree), hi = std::max(hi, m.degree);
+  return {lo, hi};
 }
 
 Style style_of(const std::string& m) {
-  const auto ramp = [](std::string_view light, std::string_view dark, int n, int lo, int hi) {
-    return gradient(light, dark, hi > lo ? std::clamp(static_cast<double>(n - lo) / (hi - lo), 0.0, 1.0) : 1.0);
-  };
-  if (auto n = suffix_number(m, "eberly_revised_")) return {ramp("#6baed6", "#08306b", *n, 1, 16), 1};
-  if (auto n = suffix_number(m, "eberly_restricted_")) return {ramp("#f768a1", "#49006a", *n, 1, 12), 1};
-  if (auto n = suffix_number(m, "eberly_")) return {ramp("#74c476", "#00441b", *n, 1, 16), 1};
-  if (auto n = suffix_number(m, "polyslerp_")) return {ramp("#9e9ac8", "#3f007d", *n, 1, 5), 1};
-  for (int k = 0; k <= 2; ++k) {
-    const std::string base = "kapoulkine_k" + std::to_string(k);
-    const std::string c = ramp("#fd8d3c", "#7f2704", k, 0, 2);
-    if (m == base) return {c, 1};
-    if (m == base + "_notebook") return {c, 2};
+  if (const methods::MethodInfo* info = methods::find(m)) {
+    const Palette pal = palette(info->family);
+    if (pal.light.empty()) return {std::string(info->variant ? pal.variant : pal.main), info->variant ? 2 : pal.main_dash};
+    const auto [lo, hi] = degree_range(info->family);
+    const double f = hi > lo ? std::clamp(static_cast<double>(info->degree - lo) / (hi - lo), 0.0, 1.0) : 1.0;
+    return {gradient(pal.light, pal.dark, f), info->variant ? 2 : 1};
   }
-  static const std::map<std::string, Style> fixed = {
-      {"lerp", {"#b8860b", 2}},           {"nlerp", {"#b8860b", 1}},          {"slerp", {"#000000", 1}},
-      {"slerp_textbook", {"#737373", 2}}, {"blow_article", {"#e31a1c", 1}},   {"blow_code", {"#a50f15", 2}},
-      {"slide46_literal", {"#969696", 4}}, {"eigen.slerp", {"#17becf", 1}},   {"glm.slerp", {"#ff1493", 2}},
-  };
-  if (const auto it = fixed.find(m); it != fixed.end()) return it->second;
+  // The libraries' methods drawn beside lib/'s in the comparison plots; the others grey.
+  static const std::map<std::string, Style> libraries = {{"eigen.slerp", {"#17becf", 1}}, {"glm.slerp", {"#ff1493", 2}}};
+  if (const auto it = libraries.find(m); it != libraries.end()) return it->second;
   return {"#7f7f7f", 1};
 }
 
@@ -236,25 +249,42 @@ std::string line_style(const std::string& m, double width = 2) {
 /// The style's colour as the integer gnuplot's "lc rgb variable" reads from a data column.
 long colour_value(const std::string& m) { return std::strtol(style_of(m).colour.c_str() + 1, nullptr, 16); }
 
-/// The families of lib/'s methods, for the legend of plots that colour points by method: a name
-/// and a representative colour (the middle of the family's ramp).
+/// The catalogue's families, for the legend of plots that colour points by method: the title and
+/// the method whose colour stands for the family (its main member in the middle of the degrees).
 struct Family {
-  std::string title, member;  // member: a method whose colour stands for the family
-  bool (*contains)(const std::string&);
+  methods::Family family;
+  std::string title, member;
+  bool contains(const std::string& m) const {
+    const methods::MethodInfo* info = methods::find(m);
+    return info != nullptr && info->family == family;
+  }
 };
 const std::vector<Family>& families() {
-  static const std::vector<Family> f = {
-      {"lerp, nlerp", "nlerp", [](const std::string& m) { return m == "lerp" || m == "nlerp"; }},
-      {"slerp, slerp_textbook", "slerp", [](const std::string& m) { return m == "slerp" || m == "slerp_textbook"; }},
-      {"Blow", "blow_article", [](const std::string& m) { return m.rfind("blow_", 0) == 0; }},
-      {"Kapoulkine K0-K2", "kapoulkine_k1", [](const std::string& m) { return m.rfind("kapoulkine_", 0) == 0; }},
-      {"polyslerp 1-5", "polyslerp_3", [](const std::string& m) { return m.rfind("polyslerp_", 0) == 0; }},
-      {"Eberly 2011", "eberly_8", [](const std::string& m) { return suffix_number(m, "eberly_").has_value(); }},
-      {"Eberly 2023 revised", "eberly_revised_8", [](const std::string& m) { return m.rfind("eberly_revised_", 0) == 0; }},
-      {"Eberly restricted", "eberly_restricted_6", [](const std::string& m) { return m.rfind("eberly_restricted_", 0) == 0; }},
-      {"slide46_literal", "slide46_literal", [](const std::string& m) { return m == "slide46_literal"; }},
-  };
+  static const std::vector<Family> f = [] {
+    std::vector<Family> v;
+    for (const methods::FamilyInfo& fi : methods::families()) {
+      const auto [lo, hi] = degree_range(fi.family);
+      std::string member;
+      for (const methods::MethodInfo& m : methods::catalogue())
+        if (m.family == fi.family && !m.variant && m.degree == (lo + hi) / 2 && member.empty()) member = m.name;
+      v.push_back({fi.family, std::string(fi.title), member});
+    }
+    return v;
+  }();
   return f;
+}
+
+/// The key column of a method in error_vs_angle_all: 0 for the families without many members,
+/// then one column for each of Eberly's three families.
+int key_column(const std::string& m) {
+  const methods::MethodInfo* info = methods::find(m);
+  if (info == nullptr) return 0;
+  switch (info->family) {
+    case methods::Family::eberly_2011: return 1;
+    case methods::Family::eberly_revised: return 2;
+    case methods::Family::eberly_restricted: return 3;
+    default: return 0;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -465,13 +495,8 @@ void error_vs_angle(Writer& w, const AccuracyIndex& acc_index) {
   // Everything.
   {
     // In the key, one column per family: the others (lerp, nlerp, Blow, Kapoulkine, polyslerp,
-    // slide46_literal), then Eberly 2011, Eberly 2023 revised, Eberly restricted.
-    const auto group = [](const std::string& m) {
-      if (m.rfind("eberly_revised_", 0) == 0) return 2;
-      if (m.rfind("eberly_restricted_", 0) == 0) return 3;
-      if (m.rfind("eberly_", 0) == 0) return 1;
-      return 0;
-    };
+    // slide46_literal), then Eberly 2011, Eberly 2023 revised, Eberly restricted (key_column).
+    const auto group = key_column;
     std::vector<std::size_t> cols;
     for (std::size_t c = 0; c < all.size(); ++c) cols.push_back(c);
     std::stable_sort(cols.begin(), cols.end(), [&](std::size_t a, std::size_t b) { return group(all[a]->name) < group(all[b]->name); });

@@ -7,11 +7,12 @@
 #
 # Targets of the package (namespace orientcheck::):
 #   core        orient, the header-only core (lib/include/orient)
+#   methods     the method catalogue (methods/include/orientcheck/methods, over core)
 #   catalogue   everything a user's adapter needs to instantiate the property catalogue
 #               (properties/include/orientcheck, the generators library, RapidCheck, Boost, MPFR)
 #   gate        the CI gate (cli/gate.hpp, installed as <orientcheck/gate.hpp>) with orient's
 #               own catalogues and the accuracy engine
-# and the ones these depend on (multiprecision, properties, core_catalogues, accuracy,
+# and the ones these depend on (methods, multiprecision, properties, core_catalogues, accuracy,
 # accuracy_engine, fma_twins). orientcheck_warnings is never a usage requirement: it is the
 # project's own warning set, and is dropped from the exported link interfaces below. The
 # backends' catalogue libraries (properties/backends/) are not installed: a user brings an adapter.
@@ -32,6 +33,7 @@ set(ORIENTCHECK_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/orientcheck")
 
 # ---- headers ---------------------------------------------------------------------------------
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/lib/include/orient" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/methods/include/orientcheck/methods" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/orientcheck")
 if(TARGET orientcheck_properties)
   # The catalogue headers, without the list of our own backends (backend_list.hpp: not installed).
   set(excluded PATTERN "backend_list.hpp" EXCLUDE)
@@ -49,7 +51,7 @@ endif()
 # ---- the exported targets ----------------------------------------------------------------------
 # <build target> → orientcheck::<export name>, in dependency order; those the build has.
 set(orientcheck_exported "")
-foreach(pair IN ITEMS orient_core:core orientcheck_multiprecision:multiprecision orientcheck_properties:properties
+foreach(pair IN ITEMS orient_core:core orientcheck_methods:methods orientcheck_multiprecision:multiprecision orientcheck_properties:properties
                       orientcheck_catalogue:catalogue orientcheck_core_catalogues:core_catalogues
                       orientcheck_accuracy:accuracy orientcheck_fma_twins:fma_twins
                       orientcheck_accuracy_engine:accuracy_engine orientcheck_gate:gate)

@@ -29,7 +29,7 @@ target_include_directories(orientcheck_properties PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(orientcheck_properties PUBLIC orient::core orientcheck_multiprecision rapidcheck)
+target_link_libraries(orientcheck_properties PUBLIC orient::core orientcheck_methods orientcheck_multiprecision rapidcheck)
 target_link_libraries(orientcheck_properties PRIVATE orientcheck_warnings)
 
 # orientcheck::catalogue: what a user's adapter needs to run the whole catalogue with
@@ -41,7 +41,9 @@ target_link_libraries(orientcheck_catalogue INTERFACE orientcheck_properties)
 
 add_executable(core_properties_test tests/core_properties_test.cpp)
 target_link_libraries(core_properties_test PRIVATE orientcheck_core_catalogues orientcheck_warnings GTest::gtest)
-orientcheck_gtest(core_properties_test PROPERTIES LABELS properties COST 35 DISCOVERY_TIMEOUT 120 SANITIZED_SHARDS 4)
+# 8 shards of ~36 s (GoogleTest's sharding, one process each; a failure names its test): the
+# whole catalogue against orient is 4020 tests, 4.8 min of CPU.
+orientcheck_gtest(core_properties_test PROPERTIES LABELS properties COST 35 DISCOVERY_TIMEOUT 120 SHARDS 8 SANITIZED_SHARDS 4)
 
 # The bad-input probes and orient's documented bad-input results.
 add_executable(bad_input_probes_test tests/bad_input_probes_test.cpp)

@@ -18,7 +18,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_compile_options(orientcheck_fma_twins PRIVATE -O2 -mfma -ffp-contract=fast)
   set_target_properties(orientcheck_fma_twins PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-  target_link_libraries(orientcheck_fma_twins PRIVATE orient::core orientcheck_warnings)
+  target_link_libraries(orientcheck_fma_twins PRIVATE orient::core orientcheck_methods orientcheck_warnings)
   set(ORIENTCHECK_FMA_TWINS orientcheck_fma_twins)
   set(ORIENTCHECK_FMA_FLAGS "-mfma -ffp-contract=fast")
 else()

@@ -1,9 +1,10 @@
-// The "float+fma" twins of lib/'s interpolation methods: method_list.hpp compiled a second time,
+// The "float+fma" twins of lib/'s interpolation methods: the method catalogue
+// (methods/include/orientcheck/methods/catalogue.hpp) compiled a second time,
 // in float only, with -mfma -ffp-contract=fast (accuracy/cmake/engine.cmake), into a shared
 // library with hidden visibility (fma_twins.hpp says why).
 #include "fma_twins.hpp"
 
-#include "method_list.hpp"
+#include <orientcheck/methods/catalogue.hpp>
 
 namespace orientcheck::accuracy {
 
@@ -13,8 +14,8 @@ namespace orientcheck::accuracy {
 
 std::vector<std::pair<std::string, FloatInterp>> fma_float_methods() {
   std::vector<std::pair<std::string, FloatInterp>> out;
-  method_list::orient_methods([&out](std::string name, const std::string&, bool, bool, auto f) {
-    out.emplace_back(std::move(name), FloatInterp([f](const orient::Quat<float>& p, const orient::Quat<float>& q, const float& t) {
+  methods::for_each_method([&out](const methods::MethodInfo& info, auto f) {
+    out.emplace_back(info.name, FloatInterp([f](const orient::Quat<float>& p, const orient::Quat<float>& q, const float& t) {
                        return f(p, q, t);
                      }));
   });

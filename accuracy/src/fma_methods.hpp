@@ -7,7 +7,7 @@
 
 namespace orientcheck::accuracy {
 
-/// Sets Method::in_float_fma of every method of method_list.hpp when the CPU has FMA; leaves it
+/// Sets Method::in_float_fma of every method of the catalogue when the CPU has FMA; leaves it
 /// empty otherwise (fma_supported() is then false and "float+fma" is not measured).
 void attach_fma_twins(std::vector<Method>& registry);
 

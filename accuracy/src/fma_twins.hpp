@@ -20,7 +20,7 @@ namespace orientcheck::accuracy {
 
 using FloatInterp = std::function<orient::Quat<float>(const orient::Quat<float>&, const orient::Quat<float>&, const float&)>;
 
-/// Every method of method_list.hpp in float, compiled with FMA contraction: (name, function).
+/// Every method of the method catalogue in float, compiled with FMA contraction: (name, function).
 __attribute__((visibility("default"))) std::vector<std::pair<std::string, FloatInterp>> fma_float_methods();
 
 }  // namespace orientcheck::accuracy

@@ -1,4 +1,5 @@
-// The method registry (methods.hpp): every interpolation method of lib/, one line each.
+// The method registry (methods.hpp): every interpolation method of the method catalogue
+// (methods/include/orientcheck/methods/catalogue.hpp), instantiated in every precision.
 #include "orientcheck/accuracy/methods.hpp"
 
 #include <algorithm>
@@ -8,12 +9,9 @@
 #if defined(ORIENTCHECK_HAVE_FMA_TWINS)
 #include "fma_twins.hpp"
 #endif
-#include "method_list.hpp"
+#include <orientcheck/methods/catalogue.hpp>
 
 namespace orientcheck::accuracy {
-namespace {
-
-}  // namespace
 
 #if defined(ORIENTCHECK_HAVE_FMA_TWINS)
 bool fma_supported() { return __builtin_cpu_supports("fma") != 0; }
@@ -35,8 +33,9 @@ namespace {
 
 std::vector<Method> make_registry() {
   std::vector<Method> r;
-  method_list::orient_methods([&r](std::string name, std::string functions, bool normalizes, bool exact_slerp, auto f) {
-    add(r, std::move(name), std::move(functions), normalizes, exact_slerp, f);
+  methods::for_each_method([&r](const methods::MethodInfo& info, auto f) {
+    add(r, info.name, info.functions, info.traits.normalizes, info.traits.exact_slerp, f);
+    r.back().info = methods::find(info.name);
   });
   attach_fma_twins(r);
   return r;

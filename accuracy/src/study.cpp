@@ -164,10 +164,9 @@ Sample<T> make_sample(std::uint64_t seed, std::uint64_t index) {
 /// The reference of the rounding study for the result r of a method at (p, q, t): exact slerp
 /// of the normalized inputs along the short arc, from the T inputs directly (reference.hpp: long
 /// double, componentwise error <= (24 + 23 t) 2^-64, i.e. <= 2.6e-18, measured <= 4 2^-64; the
-/// short-arc sign decided exactly). Within a tie zone |p.q| <= 4 eps_T (rotations within a few
-/// ulps of 180 degrees) the short arc is not determined by the inputs — their own rounding
-/// (eps_T/2 per component) can flip the sign of the dot — so a method may take either arc there:
-/// the reference is then the one of the two arcs nearer to r.
+/// short-arc sign decided exactly). Within the tie zone |p.q| <= tie_zone_eps eps_T (study.hpp,
+/// with its derivation) the short arc is not determined by the inputs, so a method may take
+/// either arc there: the reference is then the one of the two arcs nearer to r.
 /// |p.q| <= 4 eps_T is |cos Omega| <= 4 eps_T, i.e. |Omega - pi/2| <= 4 eps_T to first order (the
 /// difference, ~(4 eps)^3, is far below the reference's own error). The result's `alpha` is the
 /// 3D angle between p and q, 2 min(Omega, pi - Omega): the same for either arc.
@@ -183,7 +182,7 @@ NearerReference<T> nearer_reference(const Q<T>& p, const Q<T>& q, const T& t, co
   const R pi = static_cast<R>(3.141592653589793238462643383279502884L);
   const R alpha = R(2) * std::min(ref.omega, R(pi - ref.omega));
   if (!finite(r) || !(orient::norm(lift(r)) > 0)) return {ref.value, alpha};
-  if (!(std::fabs(ref.omega - pi / 2) <= 4 * static_cast<R>(std::numeric_limits<T>::epsilon()))) return {ref.value, alpha};
+  if (!(std::fabs(ref.omega - pi / 2) <= tie_zone_eps * static_cast<R>(std::numeric_limits<T>::epsilon()))) return {ref.value, alpha};
   const Q<T> far_end = ref.flipped ? q : Q<T>(-q);  // the arc the short-path rule did not take (exact sign)
   const SlerpReference<R> other = reference_of<T>(p, far_end, t, orient::Path::as_given);
   return {angle_to_unit<R>(other.value, r) < angle_to_unit<R>(ref.value, r) ? other.value : ref.value, alpha};
@@ -200,7 +199,7 @@ void certify_at(const Interp<T>& f, const Q<T>& p, const Q<T>& q, const T& t, St
   Bounds b = bounds(c.angle);
   // In the tie zone the nearer of the two arcs is the reference (see run_rounding).
   const LD d = orient::dot(orient::normalized(lift(p)), orient::normalized(lift(q)));
-  if (std::fabs(d) <= 4 * static_cast<LD>(std::numeric_limits<T>::epsilon())) {
+  if (in_tie_zone<T>(d)) {
     const Q<T> far_end = d < 0 ? q : Q<T>(-q);
     Certificate<reference_digits> o = certify<reference_digits>(p, far_end, t, res, orient::Path::as_given);
     if (o.valid) {

@@ -43,14 +43,14 @@ TEST(FitClosedForm, HandComputedValues) {
   const Mp half_pi = Mp(orient::pi<Mp>() / 2);
   const Mp e1 = fit::angle_error(fit::Model::kapoulkine_k0(), nlerp_c, half_pi, Mp("0.25"));
   EXPECT_LT(orient::math::abs(Mp(e1 - Mp("-0.141897054604163922813"))), Mp("1e-20")) << e1;
-  const Mp e2 = fit::angle_error(fit::Model::blow(), fit::parse<Mp>(fit::published_blow_article()), half_pi, Mp("0.25"));
+  const Mp e2 = fit::angle_error(fit::Model::blow(), fit::parse<Mp>(fit::published("blow_article")), half_pi, Mp("0.25"));
   EXPECT_LT(orient::math::abs(Mp(e2 - Mp("0.015863447986788293"))), Mp("1e-15")) << e2;
   // t' itself (a few roundings of 1e-40 relative: 1e-38).
-  EXPECT_LT(orient::math::abs(Mp(fit::warp(fit::Model::blow(), fit::parse<Mp>(fit::published_blow_article()), Mp("0.25"),
+  EXPECT_LT(orient::math::abs(Mp(fit::warp(fit::Model::blow(), fit::parse<Mp>(fit::published("blow_article")), Mp("0.25"),
                                            Mp(0)) -
                                  Mp("0.297524396875"))),
             Mp("1e-38"));
-  const Mp e3 = fit::angle_error(fit::Model::kapoulkine_k0(), fit::parse<Mp>(fit::published_kapoulkine_k0_post()),
+  const Mp e3 = fit::angle_error(fit::Model::kapoulkine_k0(), fit::parse<Mp>(fit::published("kapoulkine_k0")),
                                  Mp(orient::pi<Mp>() / 3), Mp("0.2"));
   EXPECT_LT(orient::math::abs(Mp(e3 - Mp("-0.0001276042443077996"))), Mp("1e-15")) << e3;
 }
@@ -80,19 +80,19 @@ struct Case {
 std::vector<Case> cases() {
   using K = orient::KapoulkineCoefficients;
   std::vector<Case> out = {
-      {"blow_article", fit::Model::blow(), fit::published_blow_article(), &orient::slerp_blow_article<mpfr100>},
-      {"blow_code", fit::Model::blow(), fit::published_blow_code(), &orient::slerp_blow_code<mpfr100>},
-      {"k0", fit::Model::kapoulkine_k0(), fit::published_kapoulkine_k0_post(),
+      {"blow_article", fit::Model::blow(), fit::published("blow_article"), &orient::slerp_blow_article<mpfr100>},
+      {"blow_code", fit::Model::blow(), fit::published("blow_code"), &orient::slerp_blow_code<mpfr100>},
+      {"k0", fit::Model::kapoulkine_k0(), fit::published("kapoulkine_k0"),
        &orient::slerp_kapoulkine_k0<K::post, mpfr100>},
-      {"k0_notebook", fit::Model::kapoulkine_k0(), fit::published_kapoulkine_k0_notebook(),
+      {"k0_notebook", fit::Model::kapoulkine_k0(), fit::published("kapoulkine_k0_notebook"),
        &orient::slerp_kapoulkine_k0<K::notebook, mpfr100>},
-      {"k1", fit::Model::kapoulkine_k12(), fit::published_kapoulkine_k1_post(),
+      {"k1", fit::Model::kapoulkine_k12(), fit::published("kapoulkine_k1"),
        &orient::slerp_kapoulkine_k1<K::post, mpfr100>},
-      {"k1_notebook", fit::Model::kapoulkine_k12(), fit::published_kapoulkine_k1_notebook(),
+      {"k1_notebook", fit::Model::kapoulkine_k12(), fit::published("kapoulkine_k1_notebook"),
        &orient::slerp_kapoulkine_k1<K::notebook, mpfr100>},
-      {"k2", fit::Model::kapoulkine_k12(), fit::published_kapoulkine_k2_post(),
+      {"k2", fit::Model::kapoulkine_k12(), fit::published("kapoulkine_k2"),
        &orient::slerp_kapoulkine_k2<K::post, mpfr100>},
-      {"k2_notebook", fit::Model::kapoulkine_k12(), fit::published_kapoulkine_k2_notebook(),
+      {"k2_notebook", fit::Model::kapoulkine_k12(), fit::published("kapoulkine_k2_notebook"),
        &orient::slerp_kapoulkine_k2<K::notebook, mpfr100>},
   };
   const auto poly = polyslerp_cases(std::make_integer_sequence<int, orient::detail::polyslerp_max_degree>{});

@@ -17,6 +17,8 @@
 #include <orient/transform.hpp>
 #include <orient/two_vectors.hpp>
 
+#include <orientcheck/methods/catalogue.hpp>
+
 #include "orientcheck/backend.hpp"
 
 namespace orientcheck::backends {
@@ -146,23 +148,23 @@ struct OrientCore {
     return out;
   }
 
-  static std::vector<Interpolator<T>> interpolators();
+  static const std::vector<Interpolator<T>>& interpolators();
+  static std::vector<Interpolator<T>> make_interpolators();
 };
 
 namespace detail {
 
 /// An Interpolator for one of orient's methods, given as a generic callable so that it is
-/// evaluated both in T and in Reference precision.
+/// evaluated both in T and in Reference precision (the Reference twin is the method's own
+/// exact-arithmetic value, which the deviation law allows; none for an exact slerp).
 template <class T, class F>
-Interpolator<T> orient_method(std::string name, std::string functions, InterpolatorTraits traits, F f,
-                              bool exact_slerp_claim = false) {
+Interpolator<T> orient_method(std::string name, std::string functions, InterpolatorTraits traits, F f) {
   Interpolator<T> m;
   m.name = std::move(name);
   m.functions = std::move(functions);
-  m.traits = traits;
-  m.traits.exact_slerp = exact_slerp_claim;
+  m.traits = std::move(traits);
   m.fn = [f](const Quat<T>& p, const Quat<T>& q, const T& t) { return f(p, q, t); };
-  if (!exact_slerp_claim)
+  if (!m.traits.exact_slerp)
     m.exact = [f](const Quat<ReferenceFor<T>>& p, const Quat<ReferenceFor<T>>& q, const ReferenceFor<T>& t) {
       return f(p, q, t);
     };
@@ -171,71 +173,37 @@ Interpolator<T> orient_method(std::string name, std::string functions, Interpola
 
 }  // namespace detail
 
+/// Every method of the method catalogue (methods/include/orientcheck/methods/catalogue.hpp), in its
+/// order, and after lerp, nlerp and slerp their Path::as_given variants (no shortest-path flip:
+/// the laws then check the long arc too). Built once (the laws fetch a method per case).
 template <class T>
-std::vector<Interpolator<T>> OrientCore<T>::interpolators() {
+const std::vector<Interpolator<T>>& OrientCore<T>::interpolators() {
+  static const std::vector<Interpolator<T>> all = make_interpolators();
+  return all;
+}
+
+template <class T>
+std::vector<Interpolator<T>> OrientCore<T>::make_interpolators() {
   using orient::Path;
   using detail::orient_method;
-  InterpolatorTraits unit;             // normalizing, shortest path, symmetric, monotone
-  InterpolatorTraits lerp_traits;      // not unit
-  lerp_traits.normalizes = false;
-  lerp_traits.linear_blend = true;
-  InterpolatorTraits nlerp_traits = unit;
-  nlerp_traits.linear_blend = true;
-  InterpolatorTraits no_norm = unit;   // Eberly: weights without normalization
-  no_norm.normalizes = false;
-  InterpolatorTraits defective = unit;  // slide 46: t'(0) = 1 + k, t' not antisymmetric about 1/2
-  defective.known_defective = true;
-  defective.symmetric = false;
-  defective.monotone = false;
-  defective.known_failures = {"endpoint_start", "symmetric", "monotone", "shortest_path"};
-  const auto as_given = [](InterpolatorTraits tr) {
-    tr.shortest_path = false;
-    return tr;
-  };
-
   std::vector<Interpolator<T>> v;
-  // clang-format off
-  v.push_back(orient_method<T>("lerp", "orient::lerp(Path::shortest)", lerp_traits,
-      [](const auto& p, const auto& q, const auto& t) { return orient::lerp(p, q, t, Path::shortest); }));
-  v.push_back(orient_method<T>("lerp_as_given", "orient::lerp(Path::as_given)", as_given(lerp_traits),
-      [](const auto& p, const auto& q, const auto& t) { return orient::lerp(p, q, t, Path::as_given); }));
-  v.push_back(orient_method<T>("nlerp", "orient::nlerp(Path::shortest)", nlerp_traits,
-      [](const auto& p, const auto& q, const auto& t) { return orient::nlerp(p, q, t, Path::shortest); }));
-  v.push_back(orient_method<T>("nlerp_as_given", "orient::nlerp(Path::as_given)", as_given(nlerp_traits),
-      [](const auto& p, const auto& q, const auto& t) { return orient::nlerp(p, q, t, Path::as_given); }));
-  v.push_back(orient_method<T>("slerp", "orient::slerp(Path::shortest)", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp(p, q, t, Path::shortest); }, true));
-  v.push_back(orient_method<T>("slerp_as_given", "orient::slerp(Path::as_given)", as_given(unit),
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp(p, q, t, Path::as_given); }, true));
-  v.push_back(orient_method<T>("slerp_textbook", "orient::slerp_textbook(Path::shortest)", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_textbook(p, q, t, Path::shortest); }, true));
-  v.push_back(orient_method<T>("blow_article", "orient::slerp_blow_article", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_blow_article(p, q, t); }));
-  v.push_back(orient_method<T>("blow_code", "orient::slerp_blow_code", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_blow_code(p, q, t); }));
-  v.push_back(orient_method<T>("kapoulkine_k0", "orient::slerp_kapoulkine_k0", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_kapoulkine_k0(p, q, t); }));
-  v.push_back(orient_method<T>("kapoulkine_k1", "orient::slerp_kapoulkine_k1", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_kapoulkine_k1(p, q, t); }));
-  v.push_back(orient_method<T>("kapoulkine_k2", "orient::slerp_kapoulkine_k2", unit,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_kapoulkine_k2(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_1", "orient::slerp_eberly<1, paper2011>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly<1, orient::EberlyLambda::paper2011>(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_4", "orient::slerp_eberly<4, paper2011>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly<4, orient::EberlyLambda::paper2011>(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_8", "orient::slerp_eberly<8, paper2011>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly<8, orient::EberlyLambda::paper2011>(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_16", "orient::slerp_eberly<16, paper2011>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly<16, orient::EberlyLambda::paper2011>(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_revised_8", "orient::slerp_eberly<8, revised2023>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly<8, orient::EberlyLambda::revised2023>(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_restricted_4", "orient::slerp_eberly_restricted<4>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly_restricted<4>(p, q, t); }));
-  v.push_back(orient_method<T>("eberly_restricted_8", "orient::slerp_eberly_restricted<8>", no_norm,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_eberly_restricted<8>(p, q, t); }));
-  v.push_back(orient_method<T>("slide46_literal", "orient::slerp_slide46_literal", defective,
-      [](const auto& p, const auto& q, const auto& t) { return orient::slerp_slide46_literal(p, q, t); }));
-  // clang-format on
+  methods::for_each_method([&v](const methods::MethodInfo& info, auto f) {
+    const InterpolatorTraits& traits = info.traits;
+    v.push_back(orient_method<T>(info.name, info.functions, traits, f));
+    InterpolatorTraits as_given = traits;
+    as_given.shortest_path = false;
+    // clang-format off
+    if (info.name == "lerp")
+      v.push_back(orient_method<T>("lerp_as_given", "orient::lerp(Path::as_given)", as_given,
+          [](const auto& p, const auto& q, const auto& t) { return orient::lerp(p, q, t, Path::as_given); }));
+    else if (info.name == "nlerp")
+      v.push_back(orient_method<T>("nlerp_as_given", "orient::nlerp(Path::as_given)", as_given,
+          [](const auto& p, const auto& q, const auto& t) { return orient::nlerp(p, q, t, Path::as_given); }));
+    else if (info.name == "slerp")
+      v.push_back(orient_method<T>("slerp_as_given", "orient::slerp(Path::as_given)", as_given,
+          [](const auto& p, const auto& q, const auto& t) { return orient::slerp(p, q, t, Path::as_given); }));
+    // clang-format on
+  });
   return v;
 }
 

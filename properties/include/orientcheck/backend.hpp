@@ -72,6 +72,7 @@
 #include <orient/mat3.hpp>
 #include <orient/quat.hpp>
 #include <orient/transform.hpp>
+#include <orientcheck/methods/method_info.hpp>
 
 #include "capabilities.hpp"
 #include "scalars.hpp"
@@ -174,19 +175,11 @@ struct EulerConvention {
 };
 
 /// What an interpolation method promises, which decides the laws it is held to.
-struct InterpolatorTraits {
-  bool normalizes = true;      // the result is unit (nlerp, slerp, Blow, Kapoulkine), or not (lerp, Eberly)
-  bool shortest_path = true;   // interpolates along the short arc (toward −q when p·q < 0)
-  bool exact_slerp = false;    // claims to be exact slerp (constant angular velocity to rounding)
-  bool symmetric = true;       // f(p, q, t) = f(q, p, 1 − t) in exact arithmetic
-  bool monotone = true;        // the angle from p grows with t
-  bool endpoints = true;       // f(p, q, 0) = p and f(p, q, 1) = q' in exact arithmetic
-  bool known_defective = false;  // kept to show a published defect (the slide-46 transcription)
-  /// For a known-defective method: the laws (short names, e.g. "endpoint_start") it is known to
-  /// violate. They are run anyway and must fail: the suite has to keep catching the defect.
-  std::vector<std::string> known_failures;
-  bool linear_blend = false;     // a (normalized) linear blend of p and q: lerp, nlerp
-};
+/// What an interpolation method does in exact arithmetic (normalizes, shortest path, exact slerp,
+/// symmetric, monotone, endpoints, linear blend, known defects): the method catalogue's Traits
+/// (methods/include/orientcheck/methods/method_info.hpp), which documents each field. The laws
+/// that apply to a method follow from them.
+using InterpolatorTraits = methods::Traits;
 
 /// One interpolation method: result = f(p, q, t) for unit p, q and t ∈ [0, 1].
 template <class T>

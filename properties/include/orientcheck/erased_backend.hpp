@@ -64,6 +64,9 @@ struct BackendTable {
 #define ORIENTCHECK_TABLE_FIELD(name, Concept, R, ...) std::function<R(Trace* __VA_OPT__(, ) __VA_ARGS__)> name;
   ORIENTCHECK_CAPABILITIES(ORIENTCHECK_TABLE_FIELD)
 #undef ORIENTCHECK_TABLE_FIELD
+  /// Interpolation method i alone (set with `interpolators`): a law's body fetches its method per
+  /// case, and building every method of the backend each time would dominate the law's cost.
+  std::function<Interpolator<T>(Trace*, std::size_t)> interpolator;
 
   bool has(Capability c) const {
     switch (c) {
@@ -105,6 +108,12 @@ class ErasedBackend {
   }
   ORIENTCHECK_CAPABILITIES(ORIENTCHECK_ERASED_MEMBER)
 #undef ORIENTCHECK_ERASED_MEMBER
+
+  /// Interpolation method i of interpolators(), recording like it.
+  Interpolator<T> interpolator(std::size_t i) const {
+    if (!table_->interpolator) missing("interpolators");
+    return table_->interpolator(rec_, i);
+  }
 
   const BackendTable<T>& table() const { return *table_; }
   Trace* recorder() const { return rec_; }
@@ -164,6 +173,12 @@ std::shared_ptr<const BackendTable<typename B::scalar>> erase_backend() {
     };
   ORIENTCHECK_CAPABILITIES(ORIENTCHECK_ERASE)
 #undef ORIENTCHECK_ERASE
+  if constexpr (HasInterpolators<B>)
+    t->interpolator = [](Trace* rec, std::size_t i) -> Interpolator<T> {
+      const B b = erase_detail::make<B>(rec);
+      if constexpr (requires { b.interpolator(i); }) return b.interpolator(i);
+      else return Interpolator<T>(b.interpolators().at(i));
+    };
   return t;
 }
 

@@ -695,43 +695,54 @@ struct Traced {
     requires HasInterpolators<B>
   {
     std::vector<Interpolator<T>> ms = B::interpolators();
-    for (Interpolator<T>& m : ms) {
-      auto f = m.fn;
-      auto exact_fn = m.exact;
-      const InterpolatorTraits tr = m.traits;
-      const std::string label = "interpolate[" + m.name + "]";
-      const std::string fns = m.functions;
-      m.fn = [rec = rec_, f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
-        if (on(rec))
-          emit(rec, [f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
-            if (!(t >= T(0) && t <= T(1))) return outside_domain(label);
-            const Quat<T> r = f(p, q, t);
-            const Quat<RT> lp = trace_detail::lift(p), lq = trace_detail::lift(q);
-            const RT lt = trace_detail::lift(t);
-            TraceEntry e;
-            if (tr.exact_slerp) {
-              // Exact slerp of the rotations p and q stand for, along the path the method promises.
-              const Quat<RT> want = orient::slerp(orient::normalized(lp), orient::normalized(lq), lt,
-                                                  tr.shortest_path ? orient::Path::shortest : orient::Path::as_given);
-              e = rotation(label, r, want, tr.normalizes, p, q, t);
-            } else if (exact_fn) {
-              // The method's own formula in Reference precision: its rounding error alone.
-              e = rotation(label, r, exact_fn(lp, lq, lt), false, p, q, t);
-            } else {
-              e = entry(label, trace_detail::inputs_of<T>(p, q, t), exact(r), "");
-              e.measure = "none (orient has no twin of this method)";
-              e.note = "not checked against a reference";
-            }
-            e.functions = fns;
-            return e;
-          }, p, q, t);
-        return f(p, q, t);
-      };
-    }
+    for (Interpolator<T>& m : ms) m = traced_interpolator(std::move(m), rec_);
     return ms;
   }
 
+  /// Interpolation method i alone, traced: what a law's body calls per case (wrapping every
+  /// method of a backend for each case would cost as much as the law itself).
+  Interpolator<T> interpolator(std::size_t i) const
+    requires HasInterpolators<B>
+  {
+    return traced_interpolator(Interpolator<T>(B::interpolators().at(i)), rec_);
+  }
+
  private:
+  static Interpolator<T> traced_interpolator(Interpolator<T> m, Trace* rec) {
+    auto f = m.fn;
+    auto exact_fn = m.exact;
+    const InterpolatorTraits tr = m.traits;
+    const std::string label = "interpolate[" + m.name + "]";
+    const std::string fns = m.functions;
+    m.fn = [rec, f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
+      if (on(rec))
+        emit(rec, [f, exact_fn, tr, label, fns](const Quat<T>& p, const Quat<T>& q, const T& t) {
+          if (!(t >= T(0) && t <= T(1))) return outside_domain(label);
+          const Quat<T> r = f(p, q, t);
+          const Quat<RT> lp = trace_detail::lift(p), lq = trace_detail::lift(q);
+          const RT lt = trace_detail::lift(t);
+          TraceEntry e;
+          if (tr.exact_slerp) {
+            // Exact slerp of the rotations p and q stand for, along the path the method promises.
+            const Quat<RT> want = orient::slerp(orient::normalized(lp), orient::normalized(lq), lt,
+                                                tr.shortest_path ? orient::Path::shortest : orient::Path::as_given);
+            e = rotation(label, r, want, tr.normalizes, p, q, t);
+          } else if (exact_fn) {
+            // The method's own formula in Reference precision: its rounding error alone.
+            e = rotation(label, r, exact_fn(lp, lq, lt), false, p, q, t);
+          } else {
+            e = entry(label, trace_detail::inputs_of<T>(p, q, t), exact(r), "");
+            e.measure = "none (orient has no twin of this method)";
+            e.note = "not checked against a reference";
+          }
+          e.functions = fns;
+          return e;
+        }, p, q, t);
+      return f(p, q, t);
+    };
+    return m;
+  }
+
   Trace* rec_ = nullptr;
 
   static bool on(const Trace* recorder) { return recorder != nullptr && recorder->enabled; }

@@ -83,10 +83,10 @@
 // Usage:
 //   #include <orientcheck/accuracy/fit.hpp>
 //   namespace fit = orientcheck::accuracy::fit;
-//   fit::Verification v = fit::verify_max_error(fit::Model::blow(), fit::published_blow_article(),
+//   fit::Verification v = fit::verify_max_error(fit::Model::blow(), fit::published("blow_article"),
 //                                               fit::Range::full);          // v.max_error = 0.01842…
 //   fit::FitResult r = fit::fit_minimax(fit::Model::blow(), fit::Range::full,
-//                                       fit::published_blow_article());     // r.coefficients
+//                                       fit::published("blow_article"));     // r.coefficients
 //   fit::Verification w = fit::verify_max_error(r.model, r.coefficients, fit::Range::full);
 //   std::vector<fit::Comparison> table = fit::compare_published(fit::Range::le90);
 //   fit::PolyslerpResult p = fit::fit_polyslerp(3);  // full-range fit, verified on both ranges
@@ -107,11 +107,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include <orient/quat.hpp>
 #include <orient/scalar.hpp>
+#include <orientcheck/methods/catalogue.hpp>
 
 namespace orientcheck::accuracy::fit {
 
@@ -354,27 +356,13 @@ inline orient::Quat<T> interpolate(const Model& m, const std::vector<T>& c, cons
   return normalized(T(T(1) - tp) * p + (ca < T(0) ? T(-tp) : tp) * q);
 }
 
-// ---- published constants (docs/references/fast-slerp.md, exactly as printed) ------------------------------------------
+// ---- published constants: the method catalogue's (methods/, exactly as printed) ------------------------------
 
-inline Coefficients published_blow_article() { return {"0.7878088", "0.5069269"}; }
-inline Coefficients published_blow_code() { return {"0.82279687", "0.58549219"}; }
-inline Coefficients published_kapoulkine_k0_post() { return {"0.931872", "1.25654", "0.331442"}; }
-inline Coefficients published_kapoulkine_k0_notebook() {
-  return {"0.9318715216714115", "1.2565373635681034", "0.3314415124580582"};
-}
-inline Coefficients published_kapoulkine_k1_post() {
-  return {"1.0615", "2.97792", "2.89199", "0.983735", "0.853322", "1.07504", "0.225676"};
-}
-inline Coefficients published_kapoulkine_k1_notebook() {
-  return {"1.0614955141127433", "2.977916060065289",  "2.8919879808130133", "0.9837346974152782",
-          "0.8533221268232563", "1.075044136945437", "0.22567551596208954"};
-}
-inline Coefficients published_kapoulkine_k2_post() {
-  return {"1.0904", "3.2452", "3.55645", "1.43519", "0.848013", "1.06021", "0.215638"};
-}
-inline Coefficients published_kapoulkine_k2_notebook() {
-  return {"1.090396913602512",  "3.2451999891023524", "3.556454779847742",  "1.4351868917790611",
-          "0.8480127106348381", "1.060207692424315",  "0.21563837097828362"};
+/// The published constants of a catalogue method ("blow_article", "kapoulkine_k2_notebook", …), in
+/// the order of its form above; empty for a method without published constants.
+inline Coefficients published(std::string_view method) {
+  const methods::MethodInfo* m = methods::find(method);
+  return m ? m->constants : Coefficients{};
 }
 
 /// A published method: its name (as in the engine's registry where it exists), form and constants.
@@ -384,17 +372,16 @@ struct Published {
   Coefficients coefficients;
 };
 
+/// Every method of the catalogue's Blow and Kapoulkine families with the form its constants fit
+/// (Blow: blow; Kapoulkine K0: kapoulkine_k0; K1 and K2: kapoulkine_k12), in catalogue order.
 inline std::vector<Published> published_methods() {
-  return {
-      {"blow_article", Model::blow(), published_blow_article()},
-      {"blow_code", Model::blow(), published_blow_code()},
-      {"kapoulkine_k0", Model::kapoulkine_k0(), published_kapoulkine_k0_post()},
-      {"kapoulkine_k0_notebook", Model::kapoulkine_k0(), published_kapoulkine_k0_notebook()},
-      {"kapoulkine_k1", Model::kapoulkine_k12(), published_kapoulkine_k1_post()},
-      {"kapoulkine_k1_notebook", Model::kapoulkine_k12(), published_kapoulkine_k1_notebook()},
-      {"kapoulkine_k2", Model::kapoulkine_k12(), published_kapoulkine_k2_post()},
-      {"kapoulkine_k2_notebook", Model::kapoulkine_k12(), published_kapoulkine_k2_notebook()},
-  };
+  std::vector<Published> out;
+  for (const methods::MethodInfo& m : methods::catalogue()) {
+    if (m.family == methods::Family::blow) out.push_back({m.name, Model::blow(), m.constants});
+    else if (m.family == methods::Family::kapoulkine)
+      out.push_back({m.name, m.degree == 0 ? Model::kapoulkine_k0() : Model::kapoulkine_k12(), m.constants});
+  }
+  return out;
 }
 
 // ---- golden-section refinement of a maximum (any T) ----------------------------------------------------

@@ -5,9 +5,10 @@
 // src/fma_methods.cpp), in long double (the cheap exact-arithmetic proxy of the grid scan:
 // ε = 5.4e-20, far below every approximation error studied), in MPFR (Mp, 134 bits by default,
 // precision.hpp: the refinement and final value of every grid maximum) and in MPFI (MpInterval:
-// the certified enclosure of each refined maximum). Adding a method of lib/ is one line in
-// src/method_list.hpp; add(registry, name, functions, normalizes, exact_slerp, generic lambda)
-// instantiates it.
+// the certified enclosure of each refined maximum). The methods of lib/ come from the method
+// catalogue (methods/include/orientcheck/methods/catalogue.hpp: one entry per method, with its
+// metadata); add(registry, name, functions, normalizes, exact_slerp, generic lambda) instantiates
+// one.
 #pragma once
 
 #include <boost/multiprecision/mpfr.hpp>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include <orient/quat.hpp>
+#include <orientcheck/methods/method_info.hpp>
 
 namespace orientcheck::accuracy {
 
@@ -48,6 +50,9 @@ struct Method {
   bool exact_slerp = false; // claims exact slerp: no approximation error in exact arithmetic
   bool shortest_path = true;
   bool library = false;     // a third-party library's method (only in the precision(s) it has; no twins)
+  /// The catalogue's entry (family, degree, formula, source, constants, traits) of one of lib/'s
+  /// methods; nullptr for a library's method.
+  const methods::MethodInfo* info = nullptr;
   Interp<float> in_float;   // empty when the method does not exist in float
   Interp<float> in_float_fma;  // the same formula compiled with FMA contraction ("float+fma"), if the CPU has FMA
   Interp<double> in_double;

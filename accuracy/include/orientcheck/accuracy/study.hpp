@@ -15,7 +15,9 @@
 // (stats.hpp), so results do not depend on the thread count or on how the samples are sharded.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <string>
 #include <vector>
@@ -24,6 +26,23 @@
 #include "stats.hpp"
 
 namespace orientcheck::accuracy {
+
+/// The tie zone of the short-arc rule, in units of ε_T: where |p·q| ≤ tie_zone_eps·ε_T (unit p,
+/// q; rotations within a few ulps of 180°) the inputs do not determine which arc is the short
+/// one, so a method may take either and the rounding and search studies (and their certificates)
+/// measure it against the nearer of the two. Derivation: the inputs' own rounding, ε_T/2 per
+/// component relative, moves p·q by at most ε_T (|δp·q| + |p·δq| ≤ 2·ε_T/2, Cauchy–Schwarz), and
+/// the method's own dot product in T (4 products, 3 sums) rounds by at most γ_4 ≈ 2ε_T: the
+/// computed sign can be wrong only for |p·q| ≤ 3ε_T, which 4ε_T covers. Used by every tie test
+/// (study.cpp's reference and certificate, the all-MPFR path of `orientcheck accuracy --benchmark`).
+inline constexpr int tie_zone_eps = 4;
+
+/// True if unit quaternions with dot product `unit_dot` (computed in long double or better from
+/// the T inputs) are in the tie zone of T.
+template <class T>
+inline bool in_tie_zone(long double unit_dot) {
+  return std::fabs(unit_dot) <= tie_zone_eps * static_cast<long double>(std::numeric_limits<T>::epsilon());
+}
 
 /// The metrics of one method × precision × study × range.
 struct Metrics {

@@ -57,7 +57,7 @@ bool has(const Registry& r, Capability c) {
 /// Interpolation method i of the backend, its calls recorded into `recorder`.
 template <class B>
 auto method_fn(const std::shared_ptr<const TableOf<B>>& table, Trace* recorder, std::size_t i) {
-  return B(table.get(), recorder).interpolators()[i].fn;
+  return B(table.get(), recorder).interpolator(i).fn;
 }
 
 using Needs = std::initializer_list<Capability>;
