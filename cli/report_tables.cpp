@@ -924,10 +924,17 @@ class Report {
              "mean",
              "rms",
              "p99",
-             "p999"},
+             "p999",
+             "worst_input",
+             "search_worst_input",
+             "exact_worst_input"},
             {}};
     double widest = 0;
     bool library_group = false;
+    // Where each maximum is: the worst input (hex floats, as the accuracy JSON has it) of the
+    // sampled, searched and exact-arithmetic maxima, listed under the table.
+    std::string where;
+    const auto worst = [](const json* r) { return r ? text(*r, "worst_input") : std::string(); };
     t.rows.push_back({"orient (lib/)"});
     for (const std::string& m : rows_in(prec)) {
       if (is_library(m) && !library_group) {
@@ -964,10 +971,19 @@ class Report {
                             csv_num(max_value(r, "angle_error_mean")),
                             csv_num(max_value(r, "angle_error_rms")),
                             csv_num(max_value(r, "angle_error_p99")),
-                            csv_num(max_value(r, "angle_error_p999"))});
+                            csv_num(max_value(r, "angle_error_p999")),
+                            worst(r),
+                            worst(sr),
+                            is_library(m) ? "" : worst(e)});
+      where += fmt::format("| {} | {} | {} | {} |\n", m, worst(r).empty() ? dash : "`" + worst(r) + "`",
+                           worst(sr).empty() ? dash : "`" + worst(sr) + "`",
+                           is_library(m) || worst(e).empty() ? dash : "`" + worst(e) + "`");
     }
     std::string s = std::string("**Angle error, ") + prec + "** (rad).\n\n";
     s += emit(std::move(t), {c_.in.accuracy_command}, true);
+    s += "<details><summary>Where each maximum is: its worst input (hex floats; also in the table's CSV)</summary>\n\n"
+         "| method | sampled maximum at | search maximum at | exact-arithmetic maximum at |\n|---|---|---|---|\n" +
+         where + "\n</details>\n\n";
     std::string samples;
     if (const json* any = c_.acc.rounding("nlerp", prec)) samples = text(*any, "samples");
     s += fmt::format(
