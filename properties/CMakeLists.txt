@@ -19,6 +19,14 @@ add_library(orientcheck_properties STATIC
   src/catalogue_float.cpp src/catalogue_double.cpp src/catalogue_mpfr100.cpp ${long_double_sources})
 target_compile_definitions(orientcheck_properties PUBLIC
   ORIENTCHECK_LONG_DOUBLE_CATALOGUE=$<BOOL:${ORIENTCHECK_LONG_DOUBLE_CATALOGUE}>)
+# orient's interpolators in the catalogue (properties/backends/orient_core.hpp): all 62 methods of
+# the method catalogue in float and double, the 17 representatives (methods/, Selection) in long
+# double and MPFR. ORIENTCHECK_ALL_METHODS_IN_PROPERTIES=OFF (scripts/test --reduced, CI's
+# sanitized build) takes the representatives in float and double too: the same code paths, and
+# all 62 there tripled the sanitized property run (4 shards of 26 s became 4 of 75 s).
+option(ORIENTCHECK_ALL_METHODS_IN_PROPERTIES "orient's interpolators: all 62 methods in float and double" ON)
+target_compile_definitions(orientcheck_properties PUBLIC
+  ORIENTCHECK_ALL_METHODS_IN_PROPERTIES=$<BOOL:${ORIENTCHECK_ALL_METHODS_IN_PROPERTIES}>)
 
 # orient's core as a backend, one file per scalar type (cheap: the laws are in orientcheck_properties).
 add_library(orientcheck_core_catalogues STATIC

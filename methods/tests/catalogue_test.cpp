@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <set>
 #include <string>
@@ -66,6 +67,30 @@ TEST(MethodCatalogue, ConstantsHaveTheSizeOfTheirForm) {
       case Family::kapoulkine: EXPECT_EQ(m.constants.size(), m.degree == 0 ? 3u : 7u) << m.name; break;
       case Family::polyslerp: EXPECT_EQ(m.constants.size(), polyslerp_sizes.at(m.degree)) << m.name; break;
       default: EXPECT_TRUE(m.constants.empty()) << m.name;
+    }
+  }
+}
+
+// The representatives: every member of the families without degrees (linear, exact slerp, Blow,
+// the defective literal) and the lowest and highest degree of the others, 17 in all; the
+// selection visits exactly the entries flagged so.
+TEST(MethodCatalogue, RepresentativesAreTheFamiliesExtremes) {
+  std::set<std::string> flagged, visited;
+  for (const MethodInfo& m : catalogue())
+    if (m.representative) flagged.insert(m.name);
+  orientcheck::methods::for_each_method<orientcheck::methods::Selection::representatives>(
+      [&visited](const MethodInfo& info, const auto&) { visited.insert(info.name); });
+  EXPECT_EQ(flagged, visited);
+  EXPECT_EQ(flagged.size(), 17u);
+  for (const auto& f : orientcheck::methods::families()) {
+    int lo = 1000, hi = -1;
+    for (const MethodInfo& m : catalogue())
+      if (m.family == f.family) lo = std::min(lo, m.degree), hi = std::max(hi, m.degree);
+    for (const MethodInfo& m : catalogue()) {
+      if (m.family != f.family) continue;
+      const bool extreme = !m.variant && (m.degree == lo || m.degree == hi);
+      const bool without_degrees = lo == hi;
+      EXPECT_EQ(m.representative, without_degrees || extreme) << m.name;
     }
   }
 }

@@ -19,6 +19,11 @@
 
 #include <orientcheck/methods/catalogue.hpp>
 
+// Set by properties/CMakeLists.txt (option ORIENTCHECK_ALL_METHODS_IN_PROPERTIES); all 62 by default.
+#ifndef ORIENTCHECK_ALL_METHODS_IN_PROPERTIES
+#define ORIENTCHECK_ALL_METHODS_IN_PROPERTIES 1
+#endif
+
 #include "orientcheck/backend.hpp"
 
 namespace orientcheck::backends {
@@ -173,9 +178,11 @@ Interpolator<T> orient_method(std::string name, std::string functions, Interpola
 
 }  // namespace detail
 
-/// Every method of the method catalogue (methods/include/orientcheck/methods/catalogue.hpp), in its
+/// The methods of the method catalogue (methods/include/orientcheck/methods/catalogue.hpp), in its
 /// order, and after lerp, nlerp and slerp their Path::as_given variants (no shortest-path flip:
-/// the laws then check the long arc too). Built once (the laws fetch a method per case).
+/// the laws then check the long arc too). All 62 in float and double, the 17 representatives in
+/// long double and MPFR, and in float and double too when ORIENTCHECK_ALL_METHODS_IN_PROPERTIES is
+/// off (properties/CMakeLists.txt says why). Built once (the laws fetch a method per case).
 template <class T>
 const std::vector<Interpolator<T>>& OrientCore<T>::interpolators() {
   static const std::vector<Interpolator<T>> all = make_interpolators();
@@ -186,8 +193,11 @@ template <class T>
 std::vector<Interpolator<T>> OrientCore<T>::make_interpolators() {
   using orient::Path;
   using detail::orient_method;
+  constexpr bool studied = std::is_same_v<T, float> || std::is_same_v<T, double>;
+  constexpr methods::Selection selection =
+      studied && ORIENTCHECK_ALL_METHODS_IN_PROPERTIES ? methods::Selection::all : methods::Selection::representatives;
   std::vector<Interpolator<T>> v;
-  methods::for_each_method([&v](const methods::MethodInfo& info, auto f) {
+  methods::for_each_method<selection>([&v](const methods::MethodInfo& info, auto f) {
     const InterpolatorTraits& traits = info.traits;
     v.push_back(orient_method<T>(info.name, info.functions, traits, f));
     InterpolatorTraits as_given = traits;

@@ -92,6 +92,9 @@ struct MethodInfo {
   /// generated (polyslerp: lib/include/orient/polyslerp_coefficients.hpp).
   std::vector<std::string> constants;
   Traits traits;
+  /// One of the 17 representatives (catalogue.hpp, Selection::representatives): every member of
+  /// a family without degrees, the lowest and highest degree of the others.
+  bool representative = false;
 };
 
 }  // namespace orientcheck::methods
