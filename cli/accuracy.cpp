@@ -25,11 +25,13 @@
 #include <thread>
 
 #include "orientcheck/accuracy/drift.hpp"
+#include "orientcheck/accuracy/library_methods.hpp"
 #include "orientcheck/accuracy/methods.hpp"
 #include "orientcheck/accuracy/reference.hpp"
 #include "orientcheck/accuracy/stats.hpp"
 #include "orientcheck/accuracy/study.hpp"
 #include "orientcheck/backend_list.hpp"
+#include "orientcheck/show.hpp"
 
 namespace orientcheck::cli {
 namespace {
@@ -54,11 +56,8 @@ struct AccuracyOptions {
   std::string json_path, csv_path;
 };
 
-std::string hex(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%a", v);
-  return b;
-}
+/// Hex float text (orientcheck::exact, show.hpp: the one printer of exact scalars).
+std::string hex(double v) { return orientcheck::exact(v); }
 /// A hex float of the state, all of it ("garbage" is an error, not 0).
 double from_hex(const std::string& s) {
   char* end = nullptr;
@@ -389,43 +388,6 @@ int run_benchmark(const AccuracyOptions& o, const std::vector<const acc::Method*
   return 0;
 }
 
-/// The library adapters' interpolation methods (properties/backends/), as "<library>.<method>"
-/// in the library's own precision; measured by the rounding and search studies (they claim
-/// slerp or are the library's own formula: there is no exact-arithmetic twin to scan).
-void add_library_methods() {
-  static bool done = false;
-  if (done) return;
-  done = true;
-  for (const BackendCatalogue& b : third_party_catalogues()) {
-    const auto add_all = [&](const auto& interpolators) {
-      for (const auto& in : interpolators) {
-        acc::Method m;
-        m.name = b.library + "." + in.name;
-        m.functions = in.functions + " (" + b.library + " " + b.version + ")";
-        m.normalizes = in.traits.normalizes;
-        m.exact_slerp = in.traits.exact_slerp;
-        m.shortest_path = in.traits.shortest_path;
-        m.library = true;
-        using Fn = std::decay_t<decltype(in.fn)>;
-        if constexpr (std::is_same_v<Fn, acc::Interp<float>>) m.in_float = in.fn;
-        else m.in_double = in.fn;
-        // Only methods that interpolate along the short arc are compared with the short-arc
-        // reference; as-given methods (OGRE's default Slerp, glm::mix) would be "wrong" by
-        // design on half the pairs.
-        if (!m.shortest_path) continue;
-        // The same method in the library's other precision joins the first one.
-        auto& reg = acc::registry();
-        const auto same = std::find_if(reg.begin(), reg.end(), [&](const acc::Method& x) { return x.name == m.name; });
-        if (same == reg.end()) reg.push_back(std::move(m));
-        else if (m.in_float) same->in_float = m.in_float;
-        else same->in_double = m.in_double;
-      }
-    };
-    if (b.float_interpolators) add_all(b.float_interpolators());
-    if (b.double_interpolators) add_all(b.double_interpolators());
-  }
-}
-
 /// The progress bar on stderr (only when stderr is a terminal): a bar, the step, what runs and
 /// the time left, extrapolated from the steps done (steps differ in cost: a rough guide).
 class Progress {
@@ -505,11 +467,6 @@ int run_accuracy(AccuracyOptions o) {
     std::cerr << "orientcheck accuracy: unknown method '" << unknown[0] << "' (see --list-methods)\n";
     return 2;
   }
-  for (const auto& p : o.precisions)
-    if (p != "float" && p != "double" && p != "float+fma") {
-      std::cerr << "orientcheck accuracy: unknown precision '" << p << "' (float, float+fma, double)\n";
-      return 2;
-    }
   if (!acc::fma_supported()) {
     const auto fma = std::find(o.precisions.begin(), o.precisions.end(), "float+fma");
     if (fma != o.precisions.end() && o.precisions_given) {
@@ -518,11 +475,6 @@ int run_accuracy(AccuracyOptions o) {
     }
     if (fma != o.precisions.end()) o.precisions.erase(fma);
   }
-  for (const auto& s : o.studies)
-    if (s != "approximation" && s != "rounding" && s != "search" && s != "drift") {
-      std::cerr << "orientcheck accuracy: unknown study '" << s << "' (approximation, rounding, search, drift)\n";
-      return 2;
-    }
   // The approximation grid keeps three doubles per cell (24 bytes): bounded at 5e7 cells (1.2 GB),
   // 100x the --full grid (1064 x 513 cells), so a typo cannot ask for tens of GB.
   if (std::find(o.studies.begin(), o.studies.end(), "approximation") != o.studies.end()) {
@@ -726,8 +678,12 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   sub->add_option("--precision", o->precisions, "float, float+fma (lib/'s methods compiled with FMA contraction), double")
       ->delimiter(',')
       ->capture_default_str()
+      ->check(CLI::IsMember({"float", "float+fma", "double"}))
       ->each([o](const std::string&) { o->precisions_given = true; });
-  sub->add_option("--study", o->studies, "approximation, rounding, search, drift")->delimiter(',')->capture_default_str();
+  sub->add_option("--study", o->studies, "approximation, rounding, search, drift")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::IsMember({"approximation", "rounding", "search", "drift"}));
   sub->add_option("--samples", o->samples, "Samples per method and precision (rounding study)")
       ->capture_default_str()
       ->check(whole_number(1, max_samples));
@@ -755,7 +711,7 @@ void add_accuracy_command(CLI::App& app, int& exit_code) {
   merge->add_option("--csv", o->csv_path, "CSV output file");
   merge->callback([o, files, &exit_code] { exit_code = run_merge(*files, *o); });
   sub->callback([o, &exit_code, list, sub] {
-    add_library_methods();
+    acc::add_library_methods(third_party_catalogues(), acc::LibraryPaths::shortest_only);
     if (sub->got_subcommand("merge")) return;
     if (*list) {
       for (const auto& m : orientcheck::accuracy::methods()) std::cout << m.name << "  " << m.functions << "\n";

@@ -23,6 +23,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "orientcheck/accuracy/library_methods.hpp"
 #include "orientcheck/accuracy/methods.hpp"
 #include "orientcheck/accuracy/study.hpp"
 #include "orientcheck/core_catalogues.hpp"
@@ -248,36 +249,6 @@ Budgets parse_budgets(const std::string& path) {
   return b;
 }
 
-/// The backends' interpolators join the accuracy registry as "<library>.<name>" (short-arc ones
-/// only, as in `orientcheck accuracy`), once.
-void add_backend_methods(const std::vector<BackendCatalogue>& backends) {
-  auto& reg = acc::registry();
-  const auto add_all = [&](const BackendCatalogue& b, const auto& interpolators) {
-    for (const auto& in : interpolators) {
-      if (!in.traits.shortest_path) continue;
-      const std::string name = b.library + "." + in.name;
-      auto it = std::find_if(reg.begin(), reg.end(), [&](const acc::Method& m) { return m.name == name; });
-      if (it == reg.end()) {
-        acc::Method m;
-        m.name = name;
-        m.functions = in.functions + " (" + b.library + " " + b.version + ")";
-        m.normalizes = in.traits.normalizes;
-        m.exact_slerp = in.traits.exact_slerp;
-        m.shortest_path = true;
-        m.library = true;
-        reg.push_back(std::move(m));
-        it = reg.end() - 1;
-      }
-      using Fn = std::decay_t<decltype(in.fn)>;
-      if constexpr (std::is_same_v<Fn, acc::Interp<float>>) it->in_float = in.fn;
-      else it->in_double = in.fn;
-    }
-  };
-  for (const BackendCatalogue& b : backends) {
-    if (b.float_interpolators) add_all(b, b.float_interpolators());
-    if (b.double_interpolators) add_all(b, b.double_interpolators());
-  }
-}
 
 const BackendCatalogue* find_backend(const std::vector<BackendCatalogue>& all, const std::string& lib, const std::string& prec) {
   for (const BackendCatalogue& b : all)
@@ -617,7 +588,7 @@ int write_budgets(const GateOptions& o, const std::vector<BackendCatalogue>& bac
       for (const std::string p : {"float", "double", "exact"}) budget_for(m, p);
     }
   } else {
-    // The user's own methods, as add_backend_methods registered them (short-arc ones only).
+    // The user's own methods, as add_library_methods registered them (short-arc ones only).
     const auto own = [&](const BackendCatalogue& bc, const auto& interpolators) {
       for (const auto& in : interpolators)
         if (in.traits.shortest_path) budget_for(method_named(bc.library + "." + in.name), bc.precision);
@@ -692,7 +663,8 @@ std::vector<BackendCatalogue> with_orient_core(std::vector<BackendCatalogue> ext
 }
 
 int run_gate(const GateOptions& o, const std::vector<BackendCatalogue>& backends) {
-  add_backend_methods(backends);
+  // The backends' interpolators join the accuracy registry (short-arc ones only, as in `orientcheck accuracy`).
+  acc::add_library_methods(backends, acc::LibraryPaths::shortest_only);
   if (const std::string err = load_rapidcheck_configuration(o.quiet); !err.empty()) {
     std::cerr << "orientcheck gate: " << err << "\n";
     return 2;

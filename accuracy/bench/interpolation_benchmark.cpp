@@ -40,6 +40,7 @@
 
 #if ORIENTCHECK_BENCH_HAVE_BACKENDS
 #include "orientcheck/backend_list.hpp"
+#include "orientcheck/accuracy/library_methods.hpp"
 #endif
 
 #ifndef ORIENTCHECK_BENCH_COMPILER
@@ -150,40 +151,6 @@ void time_per_call(benchmark::State& state, const acc::Interp<T>& interp, const 
   set_counters(state);
 }
 
-#if ORIENTCHECK_BENCH_HAVE_BACKENDS
-/// The libraries' interpolators join the registry as "<library>.<name>" (as cli/accuracy.cpp's
-/// add_library_methods does, but keeping the as-given ones too: their speed is as real).
-void add_library_methods() {
-  for (const orientcheck::BackendCatalogue& b : orientcheck::third_party_catalogues()) {
-    const auto add_all = [&](const auto& interpolators) {
-      for (const auto& in : interpolators) {
-        acc::Method m;
-        m.name = b.library + "." + in.name;
-        m.functions = in.functions + " (" + b.library + " " + b.version + ")";
-        m.normalizes = in.traits.normalizes;
-        m.exact_slerp = in.traits.exact_slerp;
-        m.shortest_path = in.traits.shortest_path;
-        m.library = true;
-        using Fn = std::decay_t<decltype(in.fn)>;
-        auto& reg = acc::registry();
-        auto same = reg.begin();
-        while (same != reg.end() && same->name != m.name) ++same;
-        if (same == reg.end()) {
-          if constexpr (std::is_same_v<Fn, acc::Interp<float>>) m.in_float = in.fn;
-          else m.in_double = in.fn;
-          reg.push_back(std::move(m));
-        } else if constexpr (std::is_same_v<Fn, acc::Interp<float>>) {
-          same->in_float = in.fn;
-        } else {
-          same->in_double = in.fn;
-        }
-      }
-    };
-    if (b.float_interpolators) add_all(b.float_interpolators());
-    if (b.double_interpolators) add_all(b.double_interpolators());
-  }
-}
-#endif
 
 /// The CPU's model name (/proc/cpuinfo), for the JSON context: Google Benchmark 1.7 records the
 /// number of CPUs and their clock, not the model.
@@ -302,7 +269,8 @@ int main(int argc, char** argv) {
   if (!min_time_given) args.push_back(min_time_flag.data());
 
 #if ORIENTCHECK_BENCH_HAVE_BACKENDS
-  add_library_methods();
+  // The libraries' interpolators, the as-given ones too: their speed is as real.
+  acc::add_library_methods(orientcheck::third_party_catalogues(), acc::LibraryPaths::all);
 #endif
   if (list) {
     for (const acc::Method& m : acc::methods()) std::cout << m.name << "  " << m.functions << "\n";
