@@ -25,8 +25,13 @@ else()
   set(ORIENTCHECK_FMA_TWINS "")
 endif()
 
-add_library(orientcheck_accuracy_engine STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/methods.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/study.cpp)
+add_library(orientcheck_accuracy_engine STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/methods.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sampling.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/rounding_study.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/search_study.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/approximation_study.cpp)
 target_link_libraries(orientcheck_accuracy_engine PUBLIC orientcheck::accuracy Threads::Threads PRIVATE ${ORIENTCHECK_FMA_TWINS} orientcheck_warnings)
+# The exact-scalar printer (hex floats) is the property catalogue's, header-only
+# (properties/include/orientcheck/show.hpp: std and orient only): one printer for every part.
+target_include_directories(orientcheck_accuracy_engine PRIVATE ${PROJECT_SOURCE_DIR}/properties/include)
 if(ORIENTCHECK_FMA_TWINS)
   target_compile_definitions(orientcheck_accuracy_engine PRIVATE ORIENTCHECK_HAVE_FMA_TWINS=1
                                                                  "ORIENTCHECK_FMA_FLAGS=\"${ORIENTCHECK_FMA_FLAGS}\"")

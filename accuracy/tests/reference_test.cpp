@@ -511,7 +511,7 @@ Truth max_dev(const Quat<double>& a, const Quat<Truth>& b) {
   return m;
 }
 
-/// The rounding study's five strata (study.cpp's make_sample, here with a seeded mt19937_64):
+/// The rounding study's five strata (src/sampling.cpp's make_sample, here with a seeded mt19937_64):
 /// 0 p, q uniform; 1 α log-uniform in [1e-9, 0.1]; 2 α = π − that; 3 4D antipodes q ≈ −p (α as
 /// in 1); 4 α uniform in (0, π]. α is the 3D angle from p to q; the pair is rounded to float.
 /// t: a quarter 0, a quarter 1, half Inputs::t (uniform or next to the ends).

@@ -34,7 +34,7 @@ namespace orientcheck::accuracy {
 /// component relative, moves p·q by at most ε_T (|δp·q| + |p·δq| ≤ 2·ε_T/2, Cauchy–Schwarz), and
 /// the method's own dot product in T (4 products, 3 sums) rounds by at most γ_4 ≈ 2ε_T: the
 /// computed sign can be wrong only for |p·q| ≤ 3ε_T, which 4ε_T covers. Used by every tie test
-/// (study.cpp's reference and certificate, the all-MPFR path of `orientcheck accuracy --benchmark`).
+/// (src/sample_reference.hpp's reference and certificate, the all-MPFR path of `orientcheck accuracy --benchmark`).
 inline constexpr int tie_zone_eps = 4;
 
 /// True if unit quaternions with dot product `unit_dot` (computed in long double or better from
