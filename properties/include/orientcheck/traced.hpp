@@ -16,6 +16,8 @@
 //
 // Traced<B> has exactly B's capabilities: each member is constrained on B having it, so the
 // catalogue's capability concepts (backend.hpp) see the same backend.
+// The grading vocabulary is in grading.hpp, the recorder (TraceEntry, Trace, replay) in trace.hpp;
+// this header has the graders (trace_detail) and the decorator.
 #pragma once
 
 #include <cmath>
@@ -37,113 +39,13 @@
 #include "backend.hpp"
 #include "reference.hpp"
 #include "registry.hpp"
+#include "grading.hpp"
+#include "trace.hpp"
 #include "scalars.hpp"
 #include "show.hpp"
 #include "trace_inputs.hpp"
 
 namespace orientcheck {
-
-/// How far a library's answer is from orient's Reference-precision answer, in words.
-/// Ordered by severity (the conformance report ranks findings by it).
-enum class ErrorKind {
-  agrees = 0,          // within 4 ε of the reference: as good as a correctly rounded result
-  lost_precision = 1,  // more than 4 ε, less than the thresholds below
-  wrong_branch = 2,    // Euler angles that represent the right rotation, outside the promised ranges / another branch
-  wrong_rotation = 3,  // a rotation (or vector) off by more than 1e-3 rad (relative)
-  garbage = 4,         // a quaternion off unit by more than 1e-3, a wrong value (relative error > 1e-3) of an algebraic result
-  not_finite = 5,      // NaN or Inf where the reference is finite
-};
-
-inline const char* to_string(ErrorKind k) {
-  switch (k) {
-    case ErrorKind::agrees: return "agrees";
-    case ErrorKind::lost_precision: return "lost precision";
-    case ErrorKind::wrong_branch: return "wrong branch";
-    case ErrorKind::wrong_rotation: return "wrong rotation";
-    case ErrorKind::garbage: return "garbage";
-    case ErrorKind::not_finite: return "NaN/Inf";
-  }
-  return "?";
-}
-
-/// Thresholds of the kinds. 4 ε: a handful of correctly rounded operations; a library that is
-/// within it on every call of a failed law has not been shown to be wrong there (the finding is
-/// then "not attributed"). 1e-3 (radians, or relative): 0.057°, or a 0.1 % scale change of every
-/// rotated vector — far above rounding in float (ε = 1.2e-7) and visible on screen; below it an
-/// error is "lost precision", above it the result is a different rotation / a wrong value.
-inline constexpr double agrees_ulps = 4;
-inline constexpr double wrong_threshold = 1e-3;
-
-/// One library call in a replayed case.
-struct TraceEntry {
-  std::string capability;  // "rotate", "euler.from_quat[intrinsic x-y-z]", "interpolate[slerp]"
-  std::string functions;   // the library functions of an Euler convention / interpolator ("" otherwise)
-  std::string inputs;      // exact, as passed
-  std::string observed;    // the library's result, exact
-  std::string expected;    // orient in Reference precision, rounded to T ("" if orient has no twin)
-  std::string measure;     // what error is: "rotation angle (rad)", "relative error", ...
-  double error = 0;        // in that measure (NaN when observed is not finite)
-  double error_eps = 0;    // error / ε of T
-  ErrorKind kind = ErrorKind::agrees;
-  std::string note;        // e.g. "|q| - 1 = 3.1e-02", "angles differ from orient's by 6.28"
-  /// The key of the convention the deviation is about (backend.hpp, DeclaredConvention), or "":
-  /// an angle outside [0, π], Euler angles outside orient's ranges, inverse() = conjugate, ...
-  std::string convention;
-  /// The library's answer is the right rotation in another representation (another branch or
-  /// range of the angles, a rotation vector of length > π, a lock flag with another threshold):
-  /// a representation difference, never graded as a wrong rotation.
-  bool representation = false;
-  InputClass input_class = InputClass::ordinary;
-  std::string input_reason;  // where the input is, in words ("near gimbal lock (D = 3e-06)")
-  /// The same call re-evaluated at inputs perturbed by a relative `scale` (drawn from the
-  /// generator), graded the same way: the worst-case search climbs along it. Empty for calls
-  /// that are not re-evaluable.
-  std::function<TraceEntry(std::mt19937_64&, double)> retry;
-};
-
-/// The recorder of traced calls. The runner that wants evidence (the conformance replay, the
-/// worst-case search) owns one and passes it explicitly: Registry's run and replay hand it to the
-/// property body (registry.hpp), the law hands it to its backend (catalogue/law.hpp,
-/// OC_BACKEND: `bk` is Traced<B>{recorder}), and every traced call of that backend records into
-/// it. A backend made without a recorder (nullptr: the gtest run, the gate) records nothing.
-struct Trace {
-  bool enabled = false;
-  std::vector<TraceEntry> entries;
-};
-
-/// Replay a failed property's shrunk case (registry.hpp, replay_with) with its backend recording
-/// into `recorder`: enabled for the replay, cleared before every evaluation of the body, so that
-/// what is left is the failing evaluation's calls.
-inline Outcome replay(const Property& p, const std::string& test_id, const rc::detail::Reproduce& shrunk_case,
-                      Trace& recorder, const rc::detail::TestParams& params = run_params()) {
-  recorder.enabled = true;
-  Outcome out = replay_with(p, test_id, shrunk_case, [&recorder] { recorder.entries.clear(); }, &recorder, params);
-  recorder.enabled = false;
-  return out;
-}
-
-/// Record a bad-input call that broke the library's documented result (bad_input_laws.hpp):
-/// graded NaN/Inf when the library returned NaN or Inf where it documents a finite result, else
-/// garbage. There is no MPFR yardstick for bad input: the library's documentation is the answer.
-inline void record_documented_bad_input(Trace* recorder, std::string function, std::string library_functions, std::string inputs,
-                                        std::string observed, std::string documented, std::string input_words,
-                                        bool observed_non_finite) {
-  if (recorder == nullptr || !recorder->enabled || recorder->entries.size() >= 256) return;
-  Trace& t = *recorder;
-  TraceEntry e;
-  e.capability = std::move(function);
-  e.functions = std::move(library_functions);
-  e.inputs = std::move(inputs);
-  e.observed = std::move(observed);
-  e.expected = std::move(documented);
-  e.measure = "documented bad-input result";
-  e.kind = observed_non_finite ? ErrorKind::not_finite : ErrorKind::garbage;
-  e.error = observed_non_finite ? std::numeric_limits<double>::quiet_NaN() : 1.0;
-  e.error_eps = e.error;
-  e.input_class = InputClass::ordinary;
-  e.input_reason = "bad input: " + std::move(input_words);
-  t.entries.push_back(std::move(e));
-}
 
 namespace trace_detail {
 
@@ -308,11 +210,6 @@ bool within_subnormal_spacing(const R<T>& err) {
   return orient::math::abs(err) <= R<T>(R<T>(4) * R<T>(std::numeric_limits<T>::denorm_min()));
 }
 
-inline void record(Trace& t, TraceEntry e) {
-  // A law evaluates at most a few dozen calls per case (the monotonicity law samples t); keep
-  // the first 256 of a case so that a pathological loop cannot exhaust memory.
-  if (t.entries.size() < 256) t.entries.push_back(std::move(e));
-}
 
 template <class T, class... A>
 std::string inputs_of(const A&... a) {
