@@ -1302,12 +1302,6 @@ int run_conformance(const ConformanceOptions& o) {
       return 2;
     }
   }
-  for (const std::string& p : o.precisions) {
-    if (p != "float" && p != "double") {
-      std::cerr << "orientcheck conformance: unknown precision '" << p << "' (float, double)\n";
-      return 2;
-    }
-  }
   if (o.libraries.empty())
     for (const auto& [lib, why] : skipped_backends())
       std::cerr << "orientcheck conformance: " << lib << " is not in this run: not built (" << why << ")\n";
@@ -1445,7 +1439,9 @@ void add_conformance_command(CLI::App& app, int& exit_code) {
       ->check(whole_number(0, 1000000));
   sub->add_option("--libraries", options->libraries, "Only these libraries (comma-separated; orient is the core)")
       ->delimiter(',');
-  sub->add_option("--precisions", options->precisions, "Only these precisions: float, double")->delimiter(',');
+  sub->add_option("--precisions", options->precisions, "Only these precisions: float, double")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("--properties", options->properties, "Only these property ids (comma-separated; 'prefix*' matches a prefix)")
       ->delimiter(',');
   sub->add_option("--out-dir", options->out_dir, "Directory for conformance.json, conformance.md and repro/ ('-': none)")->capture_default_str();

@@ -21,7 +21,7 @@ struct ConformanceOptions {
   int search_cases = 1000;         // random cases of a failed property's worst-case search (0: none)
   int climb_evaluations = 400;     // hill-climb re-evaluations per blamed function and class
   std::vector<std::string> libraries;   // empty: all (and orient's core)
-  std::vector<std::string> precisions;  // empty: all
+  std::vector<std::string> precisions;  // "float", "double" (the command line rejects others); empty: all
   std::vector<std::string> properties;  // empty: all; an entry ending in '*' is a prefix
   std::string out_dir = "reports";      // conformance.json and conformance.md go here
   std::string json_path;                // overrides out_dir/conformance.json ("-": none)
