@@ -106,6 +106,13 @@ add_test(NAME accuracy_deterministic_and_mergeable
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-run
           -DSAMPLES=${determinism_samples} -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyDeterminism.cmake)
 set_tests_properties(accuracy_deterministic_and_mergeable PROPERTIES LABELS accuracy TIMEOUT 600 COST 80)
+# The engine reproduces its committed results (accuracy/tests/data/small_run.json; the script says
+# how to regenerate it after a deliberate change).
+add_test(NAME accuracy_reproduces_committed_results
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-committed
+          -DCOMMITTED=${PROJECT_SOURCE_DIR}/accuracy/tests/data/small_run.json
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyCommitted.cmake)
+set_tests_properties(accuracy_reproduces_committed_results PROPERTIES LABELS accuracy TIMEOUT 600 COST 40)
 foreach(bad IN ITEMS "--methods;nosuch" "--precision;half" "--study;nosuch" "--shard;2/2" "--samples;0" "--bogus")
   string(REPLACE ";" "_" name "${bad}")
   string(REGEX REPLACE "[^A-Za-z0-9_]" "" name "${name}")
@@ -257,6 +264,8 @@ target_include_directories(orientcheck_repro PUBLIC $<BUILD_INTERFACE:${CMAKE_CU
                                              PRIVATE ${ORIENTCHECK_REPRO_FLAGS_DIR})
 target_compile_definitions(orientcheck_repro PRIVATE "ORIENTCHECK_REPRO_CXX=\"${CMAKE_CXX_COMPILER}\"")
 target_link_libraries(orientcheck_repro PRIVATE orient::core orientcheck_warnings)
+# orientcheck::exact, the one hex-float printer (properties/include/orientcheck/show.hpp, header-only).
+target_include_directories(orientcheck_repro PRIVATE ${PROJECT_SOURCE_DIR}/properties/include)
 set_source_files_properties(repro.cpp repro/templates.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_link_libraries(orientcheck PRIVATE orientcheck_repro)
 add_executable(repro_test tests/repro_test.cpp)
