@@ -107,12 +107,17 @@ add_test(NAME accuracy_deterministic_and_mergeable
           -DSAMPLES=${determinism_samples} -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyDeterminism.cmake)
 set_tests_properties(accuracy_deterministic_and_mergeable PROPERTIES LABELS accuracy TIMEOUT 600 COST 80)
 # The engine reproduces its committed results (accuracy/tests/data/small_run.json; the script says
-# how to regenerate it after a deliberate change).
-add_test(NAME accuracy_reproduces_committed_results
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-committed
-          -DCOMMITTED=${PROJECT_SOURCE_DIR}/accuracy/tests/data/small_run.json
-          -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyCommitted.cmake)
-set_tests_properties(accuracy_reproduces_committed_results PROPERTIES LABELS accuracy TIMEOUT 600 COST 40)
+# how to regenerate it after a deliberate change). They are the optimized build's: at -O0 (the
+# sanitizer build) the long double grid scan's values differ in their last bits (seen: the sums,
+# means and histogram bins of all 20 approximation results of the file; every maximum and every
+# rounding and search result identical), so that build does not compare them.
+if(NOT ORIENTCHECK_SANITIZE)
+  add_test(NAME accuracy_reproduces_committed_results
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/accuracy-committed
+            -DCOMMITTED=${PROJECT_SOURCE_DIR}/accuracy/tests/data/small_run.json
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckAccuracyCommitted.cmake)
+  set_tests_properties(accuracy_reproduces_committed_results PROPERTIES LABELS accuracy TIMEOUT 600 COST 40)
+endif()
 foreach(bad IN ITEMS "--methods;nosuch" "--precision;half" "--study;nosuch" "--shard;2/2" "--samples;0" "--bogus")
   string(REPLACE ";" "_" name "${bad}")
   string(REGEX REPLACE "[^A-Za-z0-9_]" "" name "${name}")

@@ -78,10 +78,15 @@ add_executable(named_draws_test tests/named_draws_test.cpp)
 target_link_libraries(named_draws_test PRIVATE orientcheck::properties orientcheck_warnings GTest::gtest_main)
 orientcheck_gtest(named_draws_test PROPERTIES LABELS properties COST 60)
 
-add_test(NAME properties_readme_is_current
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
-          -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeTable.cmake)
-set_tests_properties(properties_readme_is_current PROPERTIES LABELS properties)
+# The README's table is the full catalogue's (all 62 methods in double): a build with
+# ORIENTCHECK_ALL_METHODS_IN_PROPERTIES=OFF (scripts/test --reduced) lists the representatives
+# only, so it does not check the table (the normal build of CI does).
+if(ORIENTCHECK_ALL_METHODS_IN_PROPERTIES)
+  add_test(NAME properties_readme_is_current
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:orientcheck-properties>
+            -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeTable.cmake)
+  set_tests_properties(properties_readme_is_current PROPERTIES LABELS properties)
+endif()
 
 # Third-party library backends: each properties/backends/<lib>.cmake registers its library with
 # orientcheck_add_backend (cmake/AddBackend.cmake): the adapter's unit tests (CTest label
